@@ -1,0 +1,1 @@
+"""drake-susp: vehicle suspension models on Drake MultibodyPlant."""

@@ -1,0 +1,226 @@
+"""Loop-closure residuals and Jacobians from the plant's own kinematics.
+
+Points are grouped by body so that one ``CalcPointsPositions`` and one
+``CalcJacobianTranslationalVelocity`` call per body serve a whole Newton
+iteration.  Each body also carries three virtual points (origin + unit axes
+of its frame), from which the orientation, the spin axis and the angular
+velocity follow exactly (rigid-body kinematics), with no further calls.
+All Jacobians are with respect to the generalized velocities v.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable
+
+__all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure"]
+
+_EYE = np.eye(3)
+
+
+@dataclass(frozen=True)
+class Driver:
+    """A prescribed scalar of the configuration.
+
+    kind 'point_z': world z [m] of ``point`` on ``body``; 'roll': roll angle
+    phi_X [rad] of ``body`` (R = Rz Ry Rx); 'joint': position of the 1-dof
+    joint whose velocity index is ``index``."""
+    name: str
+    kind: str
+    body: str = None
+    point: str = None
+    index: int = None
+    p_B: tuple = None
+
+
+class PointSet:
+    """Named points on one body, evaluated together."""
+
+    def __init__(self, plant, body_name, model_instance=None):
+        self.body = plant.GetBodyByName(body_name) if model_instance is None else \
+            plant.GetBodyByName(body_name, model_instance)
+        self.frame = self.body.body_frame()
+        self.names = []
+        self._p = []
+        self.index = {}
+        for i, e in enumerate(("_origin", "_ex", "_ey", "_ez")):
+            self.add(e, np.zeros(3) if i == 0 else _EYE[i - 1])
+
+    def add(self, name, p_B):
+        if name in self.index:
+            return self.index[name]
+        self.index[name] = len(self.names)
+        self.names.append(name)
+        self._p.append(np.asarray(p_B, float))
+        self.P = np.array(self._p).T.copy()
+        return self.index[name]
+
+
+class PointKinematics:
+    """Positions [m] and translational Jacobians [m/(unit v)] of the points
+    of several bodies, in world, at the plant context's configuration.
+
+    After :meth:`update`, ``P`` (3 x K) and ``J`` (3K x nv) stack every
+    point of every body; :meth:`gid` gives a point's column."""
+
+    def __init__(self, plant, context):
+        self.plant = plant
+        self.context = context
+        self.world = plant.world_frame()
+        self.sets = {}
+        self._offsets = None
+
+    def points(self, body_name):
+        if body_name not in self.sets:
+            self.sets[body_name] = PointSet(self.plant, body_name)
+            self._offsets = None
+        return self.sets[body_name]
+
+    def _layout(self):
+        offsets, k = {}, 0
+        for name, s in self.sets.items():
+            offsets[name] = k
+            k += len(s.names)
+        self._offsets = offsets
+        self._sizes = [len(s.names) for s in self.sets.values()]
+
+    def gid(self, body, point):
+        """Global column of ``point`` on ``body`` in P."""
+        if self._offsets is None:
+            self._layout()
+        return self._offsets[body] + self.sets[body].index[point]
+
+    def update(self, jacobians=True):
+        if self._offsets is None:
+            self._layout()
+        plant, ctx, W = self.plant, self.context, self.world
+        sets = self.sets.values()
+        self.P = np.hstack([plant.CalcPointsPositions(ctx, s.frame, s.P, W) for s in sets])
+        if jacobians:
+            self.J = np.vstack([plant.CalcJacobianTranslationalVelocity(
+                ctx, JacobianWrtVariable.kV, s.frame, s.P, W, W) for s in sets])
+
+    def position(self, body, point):
+        return self.P[:, self.gid(body, point)]
+
+    def jacobian(self, body, point):
+        i = self.gid(body, point)
+        return self.J[3 * i:3 * i + 3]
+
+    def rotation(self, body):
+        i = self.gid(body, "_origin")
+        return self.P[:, i + 1:i + 4] - self.P[:, [i]]
+
+    def angular_jacobian(self, body):
+        """J_w (3 x nv): angular velocity of ``body`` in world per unit v."""
+        i = self.gid(body, "_origin")
+        R = self.rotation(body)
+        J0 = self.J[3 * i:3 * i + 3]
+        Jw = np.zeros_like(J0)
+        for k in range(3):
+            Jw += _skew(R[:, k]) @ (self.J[3 * (i + k + 1):3 * (i + k + 2)] - J0)
+        return 0.5 * Jw
+
+
+def _skew(r):
+    return np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
+
+
+class LoopClosure:
+    """Ball-constraint residuals r_c(q) [m] plus driver rows.
+
+    ``balls``: objects with name, link, body_A, p_AP, body_B, p_BQ (body
+    names; the ground body's points have zero Jacobian).  ``drivers``: list
+    of :class:`Driver`."""
+
+    def __init__(self, plant, context, balls, drivers, ground="ground"):
+        self.plant = plant
+        self.context = context
+        self.kin = PointKinematics(plant, context)
+        self.balls = list(balls)
+        self.drivers = list(drivers)
+        self.ground = ground
+        self.nv = plant.num_velocities()
+        self._pairs = []
+        for b in self.balls:
+            a = self.kin.points(b.body_A).add(f"{b.name}_P", b.p_AP)
+            q = self.kin.points(b.body_B).add(f"{b.name}_Q", b.p_BQ)
+            self._pairs.append((b.body_A, f"{b.name}_P", b.body_B, f"{b.name}_Q"))
+        for d in self.drivers:
+            if d.kind in ("point_z", "roll"):
+                self.kin.points(d.body)
+            if d.kind == "point_z" and d.p_B is not None:
+                self.kin.points(d.body).add(d.point, d.p_B)
+        self.n_constraints = 3 * len(self.balls)
+        self.n_rows = self.n_constraints + len(self.drivers)
+        self.link_of_row = [b.link for b in self.balls for _ in range(3)] + \
+            [d.name for d in self.drivers]
+
+    # -- configuration ---------------------------------------------------
+    def set_positions(self, q):
+        self.plant.SetPositions(self.context, q)
+
+    def positions(self):
+        return self.plant.GetPositions(self.context)
+
+    def step(self, q, dv):
+        """q + N(q) dv (the exact map for rpy joints to first order)."""
+        self.plant.SetPositions(self.context, q)
+        return q + self.plant.MapVelocityToQDot(self.context, dv)
+
+    # -- evaluation ------------------------------------------------------
+    def _index(self):
+        kin = self.kin
+        iA = np.array([kin.gid(a, pa) for a, pa, _, _ in self._pairs], int)
+        iB = np.array([kin.gid(b, pb) for _, _, b, pb in self._pairs], int)
+        rows = lambda i: (3 * i[:, None] + np.arange(3)).ravel()
+        self._iA, self._iB, self._rA, self._rB = iA, iB, rows(iA), rows(iB)
+        self._dz = [(k, kin.gid(d.body, d.point)) for k, d in enumerate(self.drivers)
+                    if d.kind == "point_z"]
+        self._layout_key = tuple(len(s.names) for s in kin.sets.values())
+
+    def evaluate(self, jacobians=True):
+        """Return (r, J): r = [closure (3 per ball); driver values], J its
+        Jacobian w.r.t. v (n_rows x nv).  Driver values are raw (not minus
+        targets)."""
+        kin = self.kin
+        kin.update(jacobians)
+        if getattr(self, "_layout_key", None) != tuple(len(s.names) for s in kin.sets.values()):
+            self._index()
+        nc = self.n_constraints
+        r = np.empty(self.n_rows)
+        r[:nc] = (kin.P[:, self._iA] - kin.P[:, self._iB]).T.ravel()
+        J = None
+        if jacobians:
+            J = np.zeros((self.n_rows, self.nv))
+            J[:nc] = kin.J[self._rA] - kin.J[self._rB]
+        for k, i in self._dz:
+            r[nc + k] = kin.P[2, i]
+            if jacobians:
+                J[nc + k] = kin.J[3 * i + 2]
+        for k, d in enumerate(self.drivers):
+            if d.kind == "roll":
+                R = kin.rotation(d.body)
+                r[nc + k] = np.arctan2(R[2, 1], R[2, 2])
+                if jacobians:
+                    J[nc + k] = _roll_rate_row(R) @ kin.angular_jacobian(d.body)
+            elif d.kind == "joint":
+                r[nc + k] = self.plant.GetPositions(self.context)[d.index]
+                if jacobians:
+                    J[nc + k, d.index] = 1.0
+        return r, J
+
+    def link_residuals(self, r):
+        """Largest closure residual [m] of each link."""
+        out = {}
+        for k, b in enumerate(self.balls):
+            out[b.link] = max(out.get(b.link, 0.0), float(np.linalg.norm(r[3 * k:3 * k + 3])))
+        return out
+
+
+def _roll_rate_row(R):
+    """Row mapping world angular velocity to d(phi_X)/dt for R = Rz Ry Rx."""
+    pitch = np.arcsin(np.clip(-R[2, 0], -1, 1))
+    yaw = np.arctan2(R[1, 0], R[0, 0])
+    cy, sy, cp = np.cos(yaw), np.sin(yaw), np.cos(pitch)
+    return np.array([cy / cp, sy / cp, 0.0])

@@ -1,0 +1,308 @@
+"""Kinematic sweeps with K&C metrics.
+
+Independent suspensions sweep prescribed wheel-centre travel s (bump
+positive, the wheel centre's world z relative to the assembled design pose,
+chassis fixed).  A rigid axle sweeps left/right wheel travel (parallel,
+opposite or single) or prescribed (heave, roll) at the axle centre.
+Every point is a Newton-converged loop closure; its residual is reported.
+Output columns carry their units in their names; angles follow ISO 8855 and
+SAE/ISO signs (see docs/conventions.md).
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.linalg import lu_solve
+
+from . import metrics as km
+from .closure import Driver
+from .continuation import March
+from .position import SolveOptions
+
+__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
+
+SWEEP_MODES = ("parallel", "opposite", "single", "roll")
+_DEG = 180.0 / np.pi
+
+
+@dataclass
+class KinematicSweepResult:
+    """Result of a kinematic sweep.
+
+    ``columns``: name -> (N,) array; units are in the names (mm, deg,
+    deg/mm, m, -).  ``q``: (N, nq) plant positions.  ``body_poses``: body
+    name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
+    loop-closure residual over the sweep.  ``assembly``: the design-pose
+    AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
+    parameter name (``travel_mm`` or ``roll_deg``)."""
+    model: str
+    mode: str
+    parameter: str
+    columns: dict
+    q: np.ndarray
+    body_poses: dict
+    max_residual_m: float
+    assembly: object
+    iterations: np.ndarray = field(default=None)
+
+
+def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
+                      poses=True):
+    """Sweep ``model`` (a SuspensionModel) over ``values``.
+
+    ``values``: wheel travel [m] (modes parallel/opposite/single) or roll
+    phi_X [rad] (mode 'roll', axle only, heave held at the design value).
+    Returns a :class:`KinematicSweepResult`."""
+    if mode not in SWEEP_MODES:
+        raise ValueError(f"mode '{mode}' is not one of {SWEEP_MODES}")
+    spec = model.spec
+    axle = spec.template == "rigid_axle"
+    if mode == "roll" and not axle:
+        raise ValueError("mode 'roll' applies to a rigid axle only")
+    if axle is False and mode != "parallel" and mode != "single":
+        raise ValueError(f"mode '{mode}' needs two wheels on one guided body; "
+                         f"'{spec.name}' is an independent corner (use parallel)")
+    q0, report = model.Assemble(options)
+    g = model.guided
+    wheels = spec.guided.wheels
+    drivers, gains = _drivers(model, mode)
+    closure = model.MakeClosure(drivers)
+    probe = _Probe(model, closure)
+    closure.set_positions(q0)
+    r0, _ = closure.evaluate()
+    base = r0[closure.n_constraints:closure.n_constraints + len(drivers)].copy()
+    n_lock = model.n_locked
+    dtargets = np.concatenate([np.zeros(closure.n_constraints), gains, np.zeros(n_lock)])
+    lock_targets = r0[closure.n_constraints + len(drivers):]
+
+    def targets_of(p):
+        return np.concatenate([base + gains * p, lock_targets])
+
+    unit = "deg" if mode == "roll" else "mm"
+    scale = _DEG if mode == "roll" else 1e3
+
+    def describe(p):
+        return f"{'roll' if mode == 'roll' else 'travel'} {p * scale:+.3f} {unit}"
+
+    values = np.asarray(values, float)
+    # Sample 0 is the design pose: the reference of every displacement.
+    samples = March(closure, q0, np.concatenate([[0.0], values]), targets_of, dtargets,
+                    options, describe, progress, capture=probe.capture)
+    raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
+    columns = {("roll_deg" if mode == "roll" else "travel_mm"): values * scale}
+    named = probe.view(raw)
+    derived = _axle_columns(named, wheels) if axle else _corner_columns(named, spec, model)
+    columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
+    raw = {k: v[1:] for k, v in raw.items()}
+    columns["residual_m"] = raw["residual"]
+    body_poses = probe.body_poses(raw["q"]) if poses else {}
+    return KinematicSweepResult(spec.name, mode, "roll_deg" if mode == "roll" else "travel_mm",
+                                columns, raw["q"], body_poses,
+                                float(np.max(raw["residual"])), report, raw["iterations"])
+
+
+def _drivers(model, mode):
+    g = model.guided
+    wheels = model.spec.guided.wheels
+    if mode == "roll":
+        return [Driver("heave", "point_z", g, "_origin"), Driver("roll", "roll", g)], \
+            np.array([0.0, 1.0])
+    cp = model.carrier_points
+    if len(wheels) == 1:
+        w = wheels[0]
+        return [Driver("travel", "point_z", g, w.center_point, p_B=tuple(cp[w.center_point]))], \
+            np.array([1.0])
+    gains = {"parallel": [1.0, 1.0], "opposite": [1.0, -1.0], "single": [1.0, 0.0]}[mode]
+    by_side = sorted(wheels, key=lambda w: -w.sigma)       # left first
+    return [Driver(f"travel_{w.side}", "point_z", g, w.center_point,
+                   p_B=tuple(cp[w.center_point])) for w in by_side], np.array(gains)
+
+
+class _Probe:
+    """Captures, at each converged pose, the raw vectors the metrics need,
+    from the point kinematics already evaluated by the Newton solver."""
+
+    def __init__(self, model, closure):
+        self.model = model
+        self.closure = closure
+        kin = closure.kin
+        spec = model.spec
+        g = model.guided
+        cp = model.carrier_points
+        for w in spec.guided.wheels:
+            kin.points(g).add(w.center_point, cp[w.center_point])
+        gb = spec.guided
+        if gb.kingpin:
+            kin.points(g).add(gb.kingpin[0], cp[gb.kingpin[0]])
+        if gb.track_alteration_point:
+            kin.points(g).add(gb.track_alteration_point, cp[gb.track_alteration_point])
+        for name, bA, pA, bB, pB, kind in model.springs:
+            kin.points(bB).add(f"{name}_end", pB)
+        self.rack_rhs = None
+        if model.rack_index is not None:
+            self.rack_rhs = np.zeros(closure.n_rows)
+            self.rack_rhs[-1] = 1.0
+
+    def capture(self, pt):
+        """Raw state at a converged pose: all point positions P (3 x K) and
+        their velocities per unit sweep parameter V (K x 3)."""
+        kin = self.closure.kin
+        out = {"q": pt.q.copy(), "P": kin.P.copy(), "V": (kin.J @ pt.tangent).reshape(-1, 3),
+               "residual": float(np.max(np.abs(pt.r[:self.closure.n_constraints]))),
+               "iterations": pt.iterations, "rcond": pt.rcond}
+        if self.rack_rhs is not None and not self.model.spec.guided.kingpin:
+            out["V_steer"] = (kin.J @ lu_solve(pt.lu, self.rack_rhs)).reshape(-1, 3)
+        return out
+
+    def view(self, raw):
+        """Named per-sample vectors from the stacked raw arrays."""
+        kin, g = self.closure.kin, self.model.guided
+        P, V = raw["P"], raw["V"]
+        pos = lambda b, n: P[:, :, kin.gid(b, n)]
+        vel = lambda b, n, key="V": raw[key][:, kin.gid(b, n), :]
+        i0 = kin.gid(g, "_origin")
+        R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
+        out = {"R": R, "origin": pos(g, "_origin"),
+               "omega": _omega(R, [vel(g, n) for n in ("_origin", "_ex", "_ey", "_ez")])}
+        spec = self.model.spec
+        for w in spec.guided.wheels:
+            out[f"W_{w.side}"] = pos(g, w.center_point)
+            out[f"vW_{w.side}"] = vel(g, w.center_point)
+        gb = spec.guided
+        if gb.kingpin:
+            out["L"] = pos(g, gb.kingpin[0])
+            out["vL"] = vel(g, gb.kingpin[0])
+        if gb.track_alteration_point:
+            out["track_point"] = pos(g, gb.track_alteration_point)
+        if "V_steer" in raw:
+            w = spec.guided.wheels[0]
+            out["omega_steer"] = _omega(R, [vel(g, n, "V_steer")
+                                            for n in ("_origin", "_ex", "_ey", "_ez")])
+            out["vW_steer"] = vel(g, w.center_point, "V_steer")
+        for name, bA, pA, bB, pB, kind in self.model.springs:
+            u = pos(bB, f"{name}_end") - pA
+            length = np.linalg.norm(u, axis=1)
+            out[f"len_{name}"] = length
+            out[f"rate_{name}"] = np.sum(u * vel(bB, f"{name}_end"), axis=1) / length
+        out["residual"] = raw["residual"]
+        out["rcond"] = raw["rcond"]
+        return out
+
+    def body_poses(self, qs):
+        """World poses of the bodies that carry named points, per sample."""
+        plant, ctx = self.model.plant, self.model.context
+        names = [n for n in self.model.body_points if n != "ground"]
+        bodies = {n: plant.GetBodyByName(n) for n in names}
+        out = {n: np.empty((len(qs), 4, 4)) for n in names}
+        for i, q in enumerate(qs):
+            plant.SetPositions(ctx, q)
+            for n, b in bodies.items():
+                out[n][i] = plant.EvalBodyPoseInWorld(ctx, b).GetAsMatrix4()
+        return out
+
+
+def _corner_columns(raw, spec, model):
+    w = spec.guided.wheels[0]
+    sigma = w.sigma
+    a_B = w.spin_axis          # guided body is world-aligned at design
+    R = raw["R"]
+    a = np.einsum("nij,j->ni", R, a_B)
+    omega = raw["omega"]
+    da = np.cross(omega, a)
+    W = raw[f"W_{w.side}"]
+    vW = raw[f"vW_{w.side}"]
+    i0 = 0
+    z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
+    C = km.contact_point(W, a, z_g)
+    cols = {}
+    cols["camber_deg"] = km.camber(a) * _DEG
+    cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+    cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+    e = L = de = None
+    gb = spec.guided
+    if gb.kingpin:
+        U = spec.point(gb.kingpin[1])
+        L = raw["L"]
+        d = U - L
+        n = np.linalg.norm(d, axis=1)[:, None]
+        e = d / n
+        dL = raw["vL"]
+        de = -(dL - e * np.sum(e * dL, axis=1)[:, None]) / n
+    elif "omega_steer" in raw:
+        point, direction, _ = km.screw_axis(raw["omega_steer"], raw["vW_steer"], W)
+        e = direction * np.sign(direction[:, 2])[:, None]
+        L = point
+    if e is not None:
+        G = km.steer_axis_ground_point(L, e, z_g)
+        cols["caster_deg"] = km.caster(e) * _DEG
+        cols["kpi_deg"] = km.kingpin_inclination(e, sigma) * _DEG
+        cols["scrub_radius_mm"] = km.scrub_radius(C, G, a) * 1e3
+        cols["trail_mm"] = km.mechanical_trail(G, C, a, sigma) * 1e3
+        cols["kingpin_offset_mm"] = km.kingpin_offset_at_wheel_centre(W, L, e, a) * 1e3
+        if de is not None:
+            cols["caster_gain_deg_per_mm"] = km.caster_rate(e, de) * _DEG * 1e-3
+    dW = W - W[i0]
+    cols["dx_wc_mm"] = dW[:, 0] * 1e3
+    cols["dy_wc_mm"] = dW[:, 1] * 1e3
+    cols["dz_wc_mm"] = dW[:, 2] * 1e3
+    cols["half_track_change_mm"] = sigma * (C[:, 1] - C[i0, 1]) * 1e3
+    if "track_point" in raw:
+        cols["track_alteration_mm"] = sigma * (raw["track_point"][:, 1]
+                                               - raw["track_point"][i0, 1]) * 1e3
+    for name, bA, pA, bB, pB, kind in model.springs:
+        cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
+        cols[f"{kind}_motion_ratio"] = raw[f"rate_{name}"]
+    fvic = km.front_view_instant_centre(omega, vW, W)
+    svic = km.side_view_instant_centre(omega, vW, W)
+    cols["fvic_y_mm"] = fvic[:, 1] * 1e3
+    cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
+    cols["svic_x_mm"] = svic[:, 0] * 1e3
+    cols["svic_z_mm"] = (svic[:, 2] - z_g) * 1e3
+    cols["roll_centre_height_mm"] = km.roll_centre_height(C, fvic, z_g) * 1e3
+    cols["jacobian_rcond"] = raw["rcond"]
+    return cols
+
+
+def _axle_columns(raw, wheels):
+    R = raw["R"]
+    phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
+    i0 = 0
+    P = raw["origin"]
+    cols = {}
+    cols["roll_deg"] = phi_x * _DEG
+    cols["heave_mm"] = (P[:, 2] - P[i0, 2]) * 1e3
+    for w in sorted(wheels, key=lambda w: -w.sigma):
+        W = raw[f"W_{w.side}"]
+        cols[f"{w.side}_travel_mm"] = (W[:, 2] - W[i0, 2]) * 1e3
+    cols["dX_P_mm"] = (P[:, 0] - P[i0, 0]) * 1e3
+    cols["dY_P_mm"] = (P[:, 1] - P[i0, 1]) * 1e3
+    cols["phi_Y_deg"] = phi_y * _DEG
+    cols["phi_Z_deg"] = phi_z * _DEG
+    rates = _rpy_rates(phi_x, phi_y, phi_z, raw["omega"])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cols["roll_steer_coeff"] = rates[:, 2] / rates[:, 0]
+    for w in sorted(wheels, key=lambda w: -w.sigma):
+        a = np.einsum("nij,j->ni", R, w.spin_axis)
+        cols[f"camber_{w.side}_deg"] = km.camber(a) * _DEG
+        cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
+    cols["jacobian_rcond"] = raw["rcond"]
+    return cols
+
+
+def _omega(R, v):
+    """Angular velocity (N x 3) from the velocities of a body's origin and
+    unit-axis points: w = 1/2 sum_k r_k x (v_k - v_0)."""
+    return 0.5 * sum(np.cross(R[:, :, k], v[k + 1] - v[0]) for k in range(3))
+
+
+def _rpy_rates(r, p, y, omega):
+    """d(phi_X, phi_Y, phi_Z)/dparam from world angular velocity per unit
+    param, for R = Rz Ry Rx."""
+    cy, sy, cp, sp = np.cos(y), np.sin(y), np.cos(p), np.sin(p)
+    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
+    rd = (cy * wx + sy * wy) / cp
+    pd = -sy * wx + cy * wy
+    yd = wz + sp * rd
+    return np.column_stack([rd, pd, yd])
+

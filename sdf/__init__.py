@@ -1,0 +1,1 @@
+"""SDFormat models generated from the hardpoint data files (package data)."""
