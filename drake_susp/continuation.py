@@ -88,7 +88,7 @@ def _advance(closure, prev, point, p_target, targets_of, dtargets, options, desc
     h = h_full
     while point.param != p_target:
         if abs(h) < abs(h_full) * 2.0 ** -_MAX_HALVINGS:
-            _explain_failure(closure, point, p_fail, p_target, targets_of, describe)
+            _explain_failure(closure, point, p_target, targets_of, describe)
         remaining = p_target - point.param
         h = remaining if abs(h) >= abs(remaining) else h
         p = p_target if h == remaining else point.param + h
@@ -103,7 +103,6 @@ def _advance(closure, prev, point, p_target, targets_of, dtargets, options, desc
             if new.rcond < options.singular_rcond:
                 raise SingularConfigurationError("singular", residual=0.0)
         except AssemblyError:
-            p_fail = p
             h *= 0.5
             continue
         prev, point = point, new
@@ -111,8 +110,11 @@ def _advance(closure, prev, point, p_target, targets_of, dtargets, options, desc
     return prev, point
 
 
-def _explain_failure(closure, point, p_fail, p_target, targets_of, describe):
-    q, r = LeastSquaresPose(closure, point.q, targets_of(p_fail))
+def _explain_failure(closure, point, p_target, targets_of, describe):
+    """Raise the AssemblyError (or SingularConfigurationError) that says
+    which link fails, at which parameter and by how much: the closure miss
+    of the least-squares pose at the requested ``p_target``."""
+    q, r = LeastSquaresPose(closure, point.q, targets_of(p_target))
     nc = closure.n_constraints
     links = closure.link_residuals(r)
     worst = max(links, key=links.get) if links else None
@@ -130,6 +132,6 @@ def _explain_failure(closure, point, p_fail, p_target, targets_of, describe):
             f"reciprocal condition {s[-1] / s[0]:.2e})",
             link=involved[0] if involved else None, travel=point.param, residual=miss)
     raise AssemblyError(
-        f"cannot assemble at {describe(p_fail)}: link '{worst}' misses its guided-body "
+        f"cannot assemble at {describe(p_target)}: link '{worst}' misses its guided-body "
         f"point by {miss * 1e3:.3f} mm (reachable up to {describe(point.param)})",
-        link=worst, travel=p_fail, residual=miss)
+        link=worst, travel=p_target, residual=miss)

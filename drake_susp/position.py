@@ -114,15 +114,23 @@ def SolvePose(closure, q_guess, targets, options=SolveOptions(), lu=None):
     raise AssemblyError("Newton did not converge", residual=err)
 
 
-def LeastSquaresPose(closure, q_guess, targets, iterations=200):
-    """Levenberg-Marquardt on |r|^2: the closest the mechanism gets to the
-    targets.  Used to explain a failure (which link misses, by how much).
-    Returns (q, r) with r = [closure residuals; driver errors]."""
+def LeastSquaresPose(closure, q_guess, targets, iterations=200, driver_weight=1e3):
+    """Levenberg-Marquardt on |r_c|^2 + w^2 |drivers - targets|^2: with the
+    targets (nearly) enforced, how far the loop closures miss.  Used to
+    explain a failure (which link misses, by how much).  Returns (q, r) with
+    r = [closure residuals [m]; weighted driver errors]."""
     q = q_guess
     closure.set_positions(q)
     nc = closure.n_constraints
-    r, J = closure.evaluate()
-    r[nc:] -= targets
+    w = np.ones(closure.n_rows)
+    w[nc:] = driver_weight
+
+    def evaluate():
+        r, J = closure.evaluate()
+        r[nc:] -= targets
+        return r * w, J * w[:, None]
+
+    r, J = evaluate()
     lam = 1e-6
     cost = r @ r
     for _ in range(iterations):
@@ -130,8 +138,7 @@ def LeastSquaresPose(closure, q_guess, targets, iterations=200):
         dv = np.linalg.solve(H + lam * np.diag(np.diag(H) + 1e-12), -J.T @ r)
         q_new = closure.step(q, dv)
         closure.set_positions(q_new)
-        r_new, J_new = closure.evaluate()
-        r_new[nc:] -= targets
+        r_new, J_new = evaluate()
         if r_new @ r_new < cost:
             q, r, J, cost = q_new, r_new, J_new, r_new @ r_new
             lam = max(lam / 3, 1e-12)

@@ -1,0 +1,194 @@
+"""The ``drake-susp`` command line.
+
+Exit status 0 on success, 2 on bad input (one message on stderr, no
+traceback, no partial output file)."""
+
+import argparse
+import json
+import logging
+import sys
+import time
+
+import numpy as np
+
+from .errors import AssemblyError, SimulationDivergedError, SuspensionDataError
+
+__all__ = ["main", "parse_range"]
+
+
+def parse_range(text, what="travel"):
+    """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array."""
+    parts = text.split(":")
+    try:
+        nums = [float(p) for p in parts]
+    except ValueError:
+        raise ValueError(f"--{what} '{text}': expected start:stop:step numbers") from None
+    if len(nums) == 2:
+        nums.append(1.0)
+    if len(nums) != 3 or nums[2] <= 0 or nums[1] < nums[0]:
+        raise ValueError(f"--{what} '{text}': expected start:stop:step with stop >= start "
+                         "and step > 0")
+    a, b, h = nums
+    n = int(np.floor((b - a) / h + 1e-9)) + 1
+    if n > 1_000_001:
+        raise ValueError(f"--{what} '{text}': {n} points is too many")
+    return a + h * np.arange(n)
+
+
+def _cmd_kinematics(args):
+    from .model import MakeSuspensionModel
+    from .progress import ProgressBar
+    from .sweep import RunKinematicSweep
+    from .tables import write_columns_csv
+
+    model = MakeSuspensionModel(args.model)
+    if args.roll is not None:
+        mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
+    else:
+        mode, values = args.mode, parse_range(args.travel) * 1e-3
+    t0 = time.perf_counter()
+    bar = ProgressBar(f"{model.spec.name} {mode}", enabled=not args.quiet and len(values) > 2000)
+    result = RunKinematicSweep(model, values, mode, progress=bar,
+                               poses=args.html is not None)
+    elapsed = time.perf_counter() - t0
+    if args.csv:
+        write_columns_csv(result.columns, args.csv)
+    if args.plot:
+        from .plotting import plot_axle_figure, plot_kc_panels
+        title = f"{model.spec.name} ({mode})"
+        if model.spec.template == "rigid_axle":
+            plot_axle_figure(result.columns, args.plot, title=title)
+        else:
+            plot_kc_panels(result.columns, args.plot, title=title)
+    if args.html:
+        from .animation import WriteSweepAnimationHtml
+        ground = {n: p for n, p in model.body_points["ground"].items()}
+        points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
+        WriteSweepAnimationHtml(points, result.body_poses, args.html, ground_points=ground,
+                                title=f"{model.spec.name} {mode} sweep")
+    rep = result.assembly
+    print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
+          f"(declared {model.spec.mobility}), max residual {result.max_residual_m:.2e} m, "
+          f"design residual {rep.design_residual_m:.2e} m, "
+          f"{elapsed / len(values) * 1e3:.3f} ms/point")
+    return 0
+
+
+def _cmd_describe(args):
+    from .describe import describe_model
+    from .model import MakeSuspensionModel
+    from .tables import to_jsonable
+
+    info = describe_model(MakeSuspensionModel(args.model))
+    if args.json:
+        print(json.dumps(to_jsonable(info), indent=2))
+    else:
+        print(f"{info['name']}: {info['template']}, DOF {info['dof']} "
+              f"(declared {info['declared_mobility']})")
+        for key in ("bodies", "joints", "constraints"):
+            print(f"  {key}: " + ", ".join(d["name"] for d in info[key]))
+    return 0
+
+
+def _cmd_motion(args):
+    from .model import MakeSuspensionModel
+    from .motion import RunMotionAnalysis, sinusoidal_travel
+    from .tables import write_columns_csv
+
+    model = MakeSuspensionModel(args.model)
+    if args.duration <= 0 or args.dt <= 0:
+        raise ValueError("--duration and --dt must be positive")
+    t = np.arange(0.0, args.duration + 1e-12, args.dt)
+    z, zd, zdd = sinusoidal_travel(t, args.amplitude * 1e-3, args.omega)
+    res = RunMotionAnalysis(model, t, z, zd, zdd, mode=args.mode)
+    cols = {"t_s": t, "travel_mm": z * 1e3, "travel_rate_mps": zd, "travel_accel_mps2": zdd}
+    for k, name in enumerate(res.point_names):
+        label = name.replace("/", "__")
+        for j, ax in enumerate("xyz"):
+            cols[f"{label}_v{ax}_mps"] = res.v_mps[:, k, j]
+        for j, ax in enumerate("xyz"):
+            cols[f"{label}_a{ax}_mps2"] = res.a_mps2[:, k, j]
+    for j, ax in enumerate("xyz"):
+        cols[f"omega_{ax}_radps"] = res.omega_radps[:, j]
+    for j, ax in enumerate("xyz"):
+        cols[f"alpha_{ax}_radps2"] = res.alpha_radps2[:, j]
+    if args.csv:
+        write_columns_csv(cols, args.csv)
+    print(f"{model.spec.name}: {len(t)} samples, max residual {res.max_residual_m:.2e} m, "
+          f"peak |omega| {np.abs(res.omega_radps).max():.4g} rad/s, "
+          f"peak |alpha| {np.abs(res.alpha_radps2).max():.4g} rad/s^2")
+    return 0
+
+
+def _parser():
+    p = argparse.ArgumentParser(prog="drake-susp",
+                                description="Suspension kinematics and modal analysis on Drake.")
+    sub = p.add_subparsers(dest="command", required=True)
+    k = sub.add_parser("kinematics", help="kinematic sweep with K&C metrics")
+    k.add_argument("model", help="shipped model name or path to a hardpoint YAML file")
+    k.add_argument("--travel", default="-80:80:1", help="wheel travel start:stop:step [mm]")
+    k.add_argument("--roll", default=None,
+                   help="axle only: roll start:stop:step [deg] at constant heave")
+    k.add_argument("--mode", default="parallel", choices=["parallel", "opposite", "single"])
+    k.add_argument("--csv", help="write the K&C table here")
+    k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
+    k.add_argument("--html", help="write a standalone Meshcat animation here")
+    k.add_argument("--quiet", action="store_true", help="no progress bar")
+    k.set_defaults(func=_cmd_kinematics)
+    d = sub.add_parser("describe", help="bodies, joints, constraints, DOF, hardpoints")
+    d.add_argument("model")
+    d.add_argument("--json", action="store_true", help="print JSON")
+    d.set_defaults(func=_cmd_describe)
+    m = sub.add_parser("motion", help="velocity/acceleration analysis, z = A sin(omega t)")
+    m.add_argument("model")
+    m.add_argument("--amplitude", type=float, default=80.0, help="travel amplitude [mm]")
+    m.add_argument("--omega", type=float, default=5.0, help="angular frequency [rad/s]")
+    m.add_argument("--duration", type=float, default=2.0, help="[s]")
+    m.add_argument("--dt", type=float, default=0.01, help="sample interval [s]")
+    m.add_argument("--mode", default="parallel", choices=["parallel", "opposite", "single"])
+    m.add_argument("--csv", help="write velocities and accelerations here")
+    m.set_defaults(func=_cmd_motion)
+    try:
+        from .modal.cli import add_modal_parser
+    except ImportError:
+        pass
+    else:
+        add_modal_parser(sub)
+    return p
+
+
+def _join_range_options(argv):
+    """Let '--travel -80:80:1' through argparse (it would read '-80:80:1'
+    as an option) by rewriting it as '--travel=-80:80:1'."""
+    out, i = [], 0
+    while i < len(argv):
+        tok = argv[i]
+        if tok in _RANGE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") \
+                and ":" in argv[i + 1]:
+            out.append(f"{tok}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(tok)
+        i += 1
+    return out
+
+
+_RANGE_OPTIONS = ("--travel", "--roll")
+
+
+def main(argv=None):
+    """Entry point; returns the exit status."""
+    logging.getLogger("drake").setLevel(logging.WARNING)   # quiet Meshcat's banner
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = _parser().parse_args(_join_range_options(argv))
+    try:
+        return args.func(args) or 0
+    except (SuspensionDataError, AssemblyError, SimulationDivergedError, ValueError,
+            RuntimeError, OSError, KeyError) as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"drake-susp: error: {msg}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
