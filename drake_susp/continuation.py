@@ -9,8 +9,7 @@ least-squares fit (which link misses, by how much, at which parameter).
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lu_factor, lu_solve
-from scipy.linalg.lapack import dgecon
+from .linalg import lu_factor, lu_rcond, lu_solve
 
 from .errors import AssemblyError, SingularConfigurationError
 from .position import LeastSquaresPose, SolveOptions, SolvePose
@@ -75,9 +74,12 @@ def _converge(closure, q, p, targets_of, dtargets, options, describe):
 
 
 def _point(closure, p, q, r, J, it, dtargets):
-    lu = lu_factor(J, check_finite=False)
-    rcond = dgecon(lu[0], np.abs(J).sum(axis=0).max())[0]    # 1-norm estimate
-    tangent = lu_solve(lu, dtargets, check_finite=False)
+    try:
+        lu = lu_factor(J)
+    except np.linalg.LinAlgError:
+        raise SingularConfigurationError("singular", residual=0.0) from None
+    rcond = lu_rcond(lu, J)
+    tangent = lu_solve(lu, dtargets)
     return PosePoint(p, q, r, J, tangent, it, rcond, lu)
 
 

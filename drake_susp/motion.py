@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
-from scipy.linalg import lu_solve
 
+from .linalg import lu_solve
 from .continuation import March
 from .position import SolveOptions
 from .sweep import _drivers, _omega

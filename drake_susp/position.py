@@ -7,8 +7,8 @@ on any plant, with rpy or quaternion floating joints alike.
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lu_solve
 
+from .linalg import lu_solve
 from .errors import AssemblyError, SingularConfigurationError
 
 __all__ = ["SolveOptions", "AssemblyReport", "AssembleDesign", "SolvePose",
@@ -105,7 +105,7 @@ def SolvePose(closure, q_guess, targets, options=SolveOptions(), lu=None):
                                 residual=err)
         last = err
         try:
-            dv = lu_solve(lu, -r, check_finite=False) if chord else np.linalg.solve(J, -r)
+            dv = lu_solve(lu, -r) if chord else np.linalg.solve(J, -r)
         except np.linalg.LinAlgError:
             raise SingularConfigurationError("constraint Jacobian is singular",
                                              residual=err) from None

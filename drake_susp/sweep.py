@@ -12,8 +12,8 @@ SAE/ISO signs (see docs/conventions.md).
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import lu_solve
 
+from .linalg import lu_solve
 from . import metrics as km
 from .closure import Driver
 from .continuation import March
