@@ -130,7 +130,9 @@ def MakeSdfString(topology, spec):
     ``spec``).  The model is named ``spec.name``; see the module docstring
     for the mapping.  Returns the file text (ends with a newline)."""
     out = ['<?xml version="1.0"?>', "<!--"]
-    out.append(f"  {spec.name}.sdf: GENERATED from {_data_file_label(spec)} by "
+    base = spec.extra.get("variant_of")
+    extends = f" (extends {base}.yaml)" if base else ""
+    out.append(f"  {spec.name}.sdf: GENERATED from {_data_file_label(spec)}{extends} by "
                "drake_susp.sdf_export.")
     out.append("  Do not edit; regenerate with `python -m drake_susp.sdf_export`.")
     if spec.citation:

@@ -114,7 +114,7 @@ class SdfSuspensionModel(SuspensionModel):
         self.quaternion_slices = []
         for index in range(plant.num_bodies()):
             body = plant.get_body(BodyIndex(index))
-            if body.is_floating() and body.has_quaternion_dofs():
+            if body.is_floating_base_body() and body.has_quaternion_dofs():
                 start = body.floating_positions_start()
                 self.quaternion_slices.append(slice(start, start + 4))
 
