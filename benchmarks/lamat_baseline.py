@@ -43,9 +43,9 @@ from scipy.optimize import minimize
 
 __all__ = ["LamatSweep", "lamat_f0_sweep", "lamat_rods", "rotation"]
 
-#: BFGS gradient tolerance on F0 [m^4/rad, m^3].  With |grad F0| ~ 4 l |B'|
-#: |d - l| this stops at rod-length errors of ~1e-12 m (see README.md).
-GTOL = 1e-15
+#: BFGS gradient tolerance (max |dF0/dx|).  Near the solution |grad F0| ~ 4 l |B_i|
+#: |d_i - l_i|; 1e-14 stops at rod-length errors of ~1e-13 m (see README.md).
+GTOL = 1e-14
 
 
 @dataclass

@@ -23,14 +23,15 @@ class Driver:
     """A prescribed scalar of the configuration.
 
     kind 'point_z': world z [m] of ``point`` on ``body``; 'roll': roll angle
-    phi_X [rad] of ``body`` (R = Rz Ry Rx); 'joint': position of the 1-dof
-    joint whose velocity index is ``index``."""
+    phi_X [rad] of ``body`` (R = Rz Ry Rx); 'joint': position (index
+    ``q_index`` in q) of the 1-dof joint whose velocity index is ``index``."""
     name: str
     kind: str
     body: str = None
     point: str = None
     index: int = None
     p_B: tuple = None
+    q_index: int = None
 
 
 class PointSet:
@@ -205,7 +206,7 @@ class LoopClosure:
                 if jacobians:
                     J[nc + k] = _roll_rate_row(R) @ kin.angular_jacobian(d.body)
             elif d.kind == "joint":
-                r[nc + k] = self.plant.GetPositions(self.context)[d.index]
+                r[nc + k] = self.plant.GetPositions(self.context)[d.q_index]
                 if jacobians:
                     J[nc + k, d.index] = 1.0
         return r, J

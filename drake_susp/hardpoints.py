@@ -37,12 +37,12 @@ _GUIDED_COUNT = {"SS": 1, "RS": 1, "SC": 2}
 _CHASSIS_COUNT = {"SS": 1, "RS": 2, "SC": 1}
 #: Minimum link length [m]; shorter links are rejected as degenerate.
 _MIN_LINK_LENGTH = 1e-6
-_MODELS_PACKAGE = "drake_susp.data"
+_PACKAGE = "drake_susp"
 
 
 def shipped_models():
     """Names of the shipped suspension models."""
-    root = resources.files(_MODELS_PACKAGE) / "models"
+    root = resources.files(_PACKAGE) / "data" / "models"
     return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".yaml"))
 
 
@@ -53,7 +53,7 @@ def resolve_model_path(model):
         if not path.is_file():
             raise SuspensionDataError(model, "file", "no such file")
         return path
-    candidate = resources.files(_MODELS_PACKAGE) / "models" / f"{model}.yaml"
+    candidate = resources.files(_PACKAGE) / "data" / "models" / f"{model}.yaml"
     if not candidate.is_file():
         raise SuspensionDataError(model, "model", "not a file and not a shipped model; "
                                   f"shipped: {', '.join(shipped_models())}")

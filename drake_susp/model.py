@@ -51,9 +51,10 @@ class SuspensionModel:
         self.carrier_points = body_points[self.guided]
         self.q_design = np.asarray(q_design, float)
         self.route = route
-        self.rack_index = None
+        self.rack_index = self.rack_q_index = None
         if spec.steerable:
-            self.rack_index = plant.GetJointByName("steering_rack_slider").velocity_start()
+            rack = plant.GetJointByName("steering_rack_slider")
+            self.rack_index, self.rack_q_index = rack.velocity_start(), rack.position_start()
         self._assembled = None
 
     @property
@@ -64,7 +65,8 @@ class SuspensionModel:
         """Drivers that hold the steering rack."""
         if self.rack_index is None:
             return []
-        return [Driver("steering_rack", "joint", index=self.rack_index)]
+        return [Driver("steering_rack", "joint", index=self.rack_index,
+                       q_index=self.rack_q_index)]
 
     def MakeClosure(self, drivers):
         """A LoopClosure on this model's context with ``drivers`` followed by

@@ -41,7 +41,6 @@ import sys
 from importlib import resources
 from pathlib import Path
 
-import numpy as np
 from pydrake.math import RotationMatrix
 
 from .fileio import write_text_atomic
@@ -153,34 +152,38 @@ def MakeSdfString(topology, spec):
         out.append(f"      {_pose(t.X_GF, GROUND)}")
         out.append("    </frame>")
     for c in topology.balls:
-        out.append(f'    <drake:ball_constraint name="{c.name}" link="{c.link}">')
-        out.append(f"      <drake:ball_constraint_body_A>{c.body_A}</drake:ball_constraint_body_A>")
-        out.append(f"      <drake:ball_constraint_body_B>{c.body_B}</drake:ball_constraint_body_B>")
-        out.append(f"      <drake:ball_constraint_p_AP>{_vec(c.p_AP)}</drake:ball_constraint_p_AP>")
-        out.append(f"      <drake:ball_constraint_p_BQ>{_vec(c.p_BQ)}</drake:ball_constraint_p_BQ>")
-        out.append("    </drake:ball_constraint>")
-    for s in topology.springs:
+        out += _block("drake:ball_constraint", {"name": c.name, "link": c.link},
+                      [("drake:ball_constraint_body_A", c.body_A),
+                       ("drake:ball_constraint_body_B", c.body_B),
+                       ("drake:ball_constraint_p_AP", _vec(c.p_AP)),
+                       ("drake:ball_constraint_p_BQ", _vec(c.p_BQ))])
+    for sd in topology.springs:
         tag = "drake:linear_spring_damper"
-        out.append(f'    <{tag} name="{s.name}">')
-        for key, value in (("body_A", s.body_A), ("body_B", s.body_B),
-                           ("p_AP", _vec(s.p_AP)), ("p_BQ", _vec(s.p_BQ)),
-                           ("free_length", _num(s.free_length)),
-                           ("stiffness", _num(s.stiffness)), ("damping", _num(s.damping))):
-            out.append(f"      <{tag}_{key}>{value}</{tag}_{key}>")
-        out.append(f"    </{tag}>")
+        out += _block(tag, {"name": sd.name},
+                      [(f"{tag}_{key}", value) for key, value in (
+                          ("body_A", sd.body_A), ("body_B", sd.body_B),
+                          ("p_AP", _vec(sd.p_AP)), ("p_BQ", _vec(sd.p_BQ)),
+                          ("free_length", _num(sd.free_length)),
+                          ("stiffness", _num(sd.stiffness)), ("damping", _num(sd.damping)))])
     for t in topology.top_mount_springs:
         k = _num(t.stiffness)
-        out.append(f'    <drake:linear_bushing_rpy name="{t.name}">')
-        out.append(f"      <drake:bushing_frameA>{t.name}_F</drake:bushing_frameA>")
-        out.append(f"      <drake:bushing_frameC>{t.strut}</drake:bushing_frameC>")
-        out.append(f"      <drake:bushing_torque_stiffness>{k} {k} 0</drake:bushing_torque_stiffness>")
-        out.append("      <drake:bushing_torque_damping>0 0 0</drake:bushing_torque_damping>")
-        out.append("      <drake:bushing_force_stiffness>0 0 0</drake:bushing_force_stiffness>")
-        out.append("      <drake:bushing_force_damping>0 0 0</drake:bushing_force_damping>")
-        out.append("    </drake:linear_bushing_rpy>")
+        out += _block("drake:linear_bushing_rpy", {"name": t.name},
+                      [("drake:bushing_frameA", f"{t.name}_F"),
+                       ("drake:bushing_frameC", t.strut),
+                       ("drake:bushing_torque_stiffness", f"{k} {k} 0"),
+                       ("drake:bushing_torque_damping", "0 0 0"),
+                       ("drake:bushing_force_stiffness", "0 0 0"),
+                       ("drake:bushing_force_damping", "0 0 0")])
     out.append("  </model>")
     out.append("</sdf>")
     return "\n".join(out) + "\n"
+
+
+def _block(tag, attrs, children):
+    """Lines of a ``<tag attrs>`` element (indent 4) with text children."""
+    head = " ".join([tag] + [f'{k}="{v}"' for k, v in attrs.items()])
+    return [f"    <{head}>"] + [f"      <{c}>{text}</{c}>" for c, text in children] + \
+        [f"    </{tag}>"]
 
 
 def _link(b):

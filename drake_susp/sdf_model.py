@@ -152,12 +152,6 @@ def LoadSdfSuspensionModel(model, sdf_path=None, time_step=1e-3):
         raise SuspensionDataError(sdf_path, "drake:ball_constraint",
                                   f"{len(balls)} in the XML but {plant.num_constraints()} "
                                   "constraints in the parsed plant")
-    if spec.steerable:
-        rack = plant.GetJointByName("steering_rack_slider")
-        if rack.position_start() != rack.velocity_start():
-            # LoopClosure uses the rack's velocity index as a position index.
-            raise NotImplementedError("the steering rack's position and velocity indices "
-                                      "differ in the parsed plant")
     topology = MakeTopology(spec)
     body_points = {b.name: dict(b.points) for b in topology.bodies}
     spring_rows = [(s.name, s.body_A, s.p_AP, s.body_B, s.p_BQ,

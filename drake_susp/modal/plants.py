@@ -555,14 +555,14 @@ def road_input_matrices(vp, context=None):
 
 
 def MakeVehicleDiagram(vp):
-    """Diagram: plant + anti-roll-bar generalized springs + road inputs.
+    """Diagram: plant + anti-roll-bar generalized springs + road input.
 
-    Input ports: "road_height" [m] and "road_rate" [m/s], one entry per
-    wheel (layout.wheels order). Output port: "state" (Drake x = [q; v]).
-    The road enters through the tyres as generalized forces (see
-    road_input_matrices); the anti-roll bars as -K_arb q.
+    Input port "road" (size 2 n_w, n_w = len(layout.wheels)): the road height
+    under each wheel [m] followed by its rate [m/s]. Output port "state"
+    (Drake x = [q; v]). The road enters through the tyres as generalized
+    forces (see road_input_matrices); the anti-roll bars as -K_arb q.
 
-    Returns (diagram, plant_system) where plant_system is the plant inside.
+    Returns (diagram, plant) where plant is the MultibodyPlant inside.
     """
     plant = vp.plant
     n = plant.num_positions()
@@ -573,18 +573,14 @@ def MakeVehicleDiagram(vp):
     builder.AddSystem(plant)
     arb = builder.AddSystem(MatrixGain(np.hstack([-K_arb, np.zeros((n, n))])))
     arb.set_name("anti_roll_bars")
-    road_h = builder.AddSystem(MatrixGain(Gh))
-    road_h.set_name("tyre_road_height")
-    road_r = builder.AddSystem(MatrixGain(Gr))
-    road_r.set_name("tyre_road_rate")
-    adder = builder.AddSystem(Adder(3, n))
+    road = builder.AddSystem(MatrixGain(np.hstack([Gh, Gr])))
+    road.set_name("tyre_road_input")
+    adder = builder.AddSystem(Adder(2, n))
     builder.Connect(plant.get_state_output_port(), arb.get_input_port())
     builder.Connect(arb.get_output_port(), adder.get_input_port(0))
-    builder.Connect(road_h.get_output_port(), adder.get_input_port(1))
-    builder.Connect(road_r.get_output_port(), adder.get_input_port(2))
+    builder.Connect(road.get_output_port(), adder.get_input_port(1))
     builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
-    builder.ExportInput(road_h.get_input_port(), "road_height")
-    builder.ExportInput(road_r.get_input_port(), "road_rate")
+    builder.ExportInput(road.get_input_port(), "road")
     builder.ExportOutput(plant.get_state_output_port(), "state")
     return builder.Build(), plant
 

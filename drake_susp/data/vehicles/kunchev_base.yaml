@@ -56,4 +56,4 @@ parameters:
   csb: {value: 8000.0, source: "derived: about 6 kN/m per wheel in roll, roll stiffness biased to the front (milliken)"}
   betarf: {value: 3000.0, source: "derived: damping ratio 0.3 of the front corner, 1.67 kN*s/m at the wheel / 0.75^2 (gillespie)"}
   betarb: {value: 2200.0, source: "derived: damping ratio 0.3 of the rear corner (gillespie)"}
-  ct: {value: 2.0e6, source: "typical value: rubber-metal control-arm bushing radial rate about 2 kN/mm (reimpell)"}
+  ct: {value: 2.0e+6, source: "typical value: rubber-metal control-arm bushing radial rate about 2 kN/mm (reimpell)"}

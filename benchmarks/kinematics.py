@@ -1,0 +1,161 @@
+"""Kinematic-sweep benchmark: Drake sweep speed per point, and the speed
+ratio against the five-link seed's own method (benchmarks/lamat_baseline.py)
+run in the same process.  A report: the exit status is 0 regardless; the
+last line is "ALL TARGETS MET" or "TARGETS MISSED: ...".
+
+    cd /work/main && PYTHONPATH=. /work/venv/bin/python benchmarks/kinematics.py
+
+Options: --repeats N (default 5), --points N (default 1001).
+"""
+
+import argparse
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from benchmarks.lamat_baseline import lamat_f0_sweep  # noqa: E402
+from drake_susp.model import MakeSuspensionModel       # noqa: E402
+from drake_susp.sweep import RunKinematicSweep          # noqa: E402
+
+#: ms per point, for a 1001-point sweep.
+TARGET_MS = 0.2
+#: Minimum speed-up of the Drake five_link sweep over the seed's method.
+TARGET_RATIO = 20.0
+TRAVEL_MM = 80.0
+ROLL_DEG = 6.676
+
+
+def _cases(n):
+    travel = np.linspace(-TRAVEL_MM, TRAVEL_MM, n) * 1e-3
+    roll = np.deg2rad(np.linspace(-ROLL_DEG, ROLL_DEG, n))
+    return [("macpherson_405", "parallel", travel),
+            ("five_link", "parallel", travel),
+            ("five_link_lamat_variant", "parallel", travel),
+            ("axle_2s1c", "opposite", travel),
+            ("axle_2s1c", "roll", roll)]
+
+
+def _time(fn, repeats):
+    """Warm up once, then (best, median) wall time [s] of ``repeats`` runs
+    and the last result."""
+    out = fn()
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), statistics.median(times), out
+
+
+def _load():
+    return "load average %.2f %.2f %.2f (%d cores)" % (os.getloadavg() + (os.cpu_count(),))
+
+
+def _agreement(model, result, base):
+    """Largest differences between the Drake sweep ``result`` (with poses)
+    and the baseline ``base`` on the same travel values."""
+    spec = model.spec
+    w = spec.guided.wheels[0]
+    X = result.body_poses[model.guided]
+    W = X[:, :3, :3] @ (w.center - spec.guided.origin) + X[:, :3, 3]
+    a = base.spin_axis
+    camber = -np.degrees(np.arctan2(a[:, 2], np.hypot(a[:, 0], a[:, 1])))
+    toe = np.degrees(np.arctan2(a[:, 0], w.sigma * a[:, 1]))
+    # rotation angle between the two carrier orientations: |R1 - R2|_F = 2 sqrt(2) sin(t/2)
+    dR = np.linalg.norm(X[:, :3, :3] - base.X_WC[:, :3, :3], axis=(1, 2))
+    angle = 2 * np.arcsin(np.clip(dR / (2 * np.sqrt(2)), 0, 1))
+    return {"wheel_centre_m": float(np.max(np.abs(W - base.wheel_center))),
+            "carrier_origin_m": float(np.max(np.abs(X[:, :3, 3] - base.X_WC[:, :3, 3]))),
+            "rotation_rad": float(np.max(angle)),
+            "camber_deg": float(np.max(np.abs(result.columns["camber_deg"] - camber))),
+            "toe_deg": float(np.max(np.abs(result.columns["toe_deg"] - toe)))}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--points", type=int, default=1001)
+    args = ap.parse_args(argv)
+    n, reps = args.points, args.repeats
+    print(f"Kinematic sweep benchmark: {n} points, best of {reps} and median, "
+          f"after one warm-up run; drake_susp RunKinematicSweep(..., poses=False)")
+    print(f"start: {_load()}")
+    missed = []
+    models = {}
+    rows = []
+    five_link = None
+    for name, mode, values in _cases(n):
+        model = models.setdefault(name, MakeSuspensionModel(name))
+        best, med, res = _time(lambda: RunKinematicSweep(model, values, mode, poses=False),
+                               reps)
+        best_p, _, _ = _time(lambda: RunKinematicSweep(model, values, mode, poses=True), 2)
+        ms_best, ms_med = best / n * 1e3, med / n * 1e3
+        ok = ms_best <= TARGET_MS
+        label = f"{name} ({mode})"
+        if not ok:
+            missed.append(f"{label} {ms_best:.3f} ms/point > {TARGET_MS}")
+        rows.append((label, n, ms_best, ms_med, res.max_residual_m, best_p / n * 1e3, ok))
+        if name == "five_link":
+            five_link = (ms_best, ms_med)
+
+    hdr = (f"{'model (mode)':<36}{'points':>7}{'best':>9}{'median':>9}"
+           f"{'max resid [m]':>15}{'target':>8}{'':>6}{'w/ poses':>10}")
+    print()
+    print(f"{'':<43}{'ms/point':^18}")
+    print(hdr)
+    print("-" * len(hdr))
+    for label, pts, b, m, r, bp, ok in rows:
+        print(f"{label:<36}{pts:>7}{b:>9.3f}{m:>9.3f}{r:>15.2e}{TARGET_MS:>8.1f}"
+              f"{'PASS' if ok else 'FAIL':>6}{bp:>10.3f}")
+    print("(w/ poses: best ms/point with poses=True, i.e. also the body poses; "
+          "not part of the target)")
+
+    # -- the seed's method on five_link, same travel values -----------------
+    model = models["five_link"]
+    spec = model.spec
+    travel = _cases(n)[1][2]
+    z = spec.guided.origin[2] + travel          # z_N: the carrier origin = wheel centre
+    best, med, base = _time(lambda: lamat_f0_sweep(spec, z), reps)
+    lb, lm = best / n * 1e3, med / n * 1e3
+    ratio_best, ratio_med = lb / five_link[0], lm / five_link[1]
+    ok = ratio_best >= TARGET_RATIO
+    if not ok:
+        missed.append(f"speed ratio {ratio_best:.1f}x < {TARGET_RATIO:g}x")
+    print()
+    print("Seed baseline (Lamat sec. 2.1: minimise F0 = sum_i (|A_i-B_i|^2 - l_i^2)^2, "
+          "scipy BFGS, analytic gradient, warm start), five_link")
+    print(f"  ms/point best {lb:.3f}  median {lm:.3f}   BFGS iterations/point "
+          f"{base.iterations.mean():.1f}, F0 evaluations/point {base.evaluations.mean():.1f}")
+    print(f"  achieved max |d_i - l_i| = {base.max_closure_error_m:.2e} m "
+          f"(Drake five_link max residual {rows[1][4]:.2e} m)")
+    print(f"  speed ratio baseline / Drake five_link: best {ratio_best:.1f}x, "
+          f"median {ratio_med:.1f}x   target >= {TARGET_RATIO:g}x  "
+          f"{'PASS' if ok else 'FAIL'}")
+
+    # -- agreement of the independent route with the Drake sweep ----------
+    print()
+    print("Baseline vs Drake sweep, max |difference| over the sweep:")
+    for name in ("five_link", "five_link_lamat_variant"):
+        m = models[name]
+        res = RunKinematicSweep(m, travel, "parallel", poses=True)
+        b = base if name == "five_link" else \
+            lamat_f0_sweep(m.spec, m.spec.guided.origin[2] + travel)
+        d = _agreement(m, res, b)
+        print(f"  {name:<25} wheel centre {d['wheel_centre_m']:.1e} m, carrier rotation "
+              f"{d['rotation_rad']:.1e} rad, camber {d['camber_deg']:.1e} deg, "
+              f"toe {d['toe_deg']:.1e} deg (baseline |d-l| {b.max_closure_error_m:.1e} m)")
+    print()
+    print(f"end:   {_load()}")
+    print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
+    return 0
+
+
+if __name__ == "__main__":
+    main()
+    sys.exit(0)
