@@ -11,10 +11,11 @@ minimising an objective F0 built from the rod-length constraints (eq. 5)
 
 Two corrections to the extracted seed text, documented here:
 
-* The printed F0 is garbled: it reads sum_i |A_i - B_i|^2, which has no
-  minimum at the solution (it is minimised by pulling every rod to zero
-  length).  Following eq. (5), the objective used is the sum of squared
-  constraint violations
+* The printed F0 is garbled: it reads sum_i |A_i - B_i|^2, the plain sum
+  of squared rod lengths, which neither vanishes at nor is minimised by a
+  closed pose (it pulls the carrier towards the chassis points), and l_i
+  does not appear in it.  Following eq. (5), the objective used is the sum
+  of squared constraint violations
       F0(alpha, beta, gamma, x_N, y_N) = sum_i [ |A_i - B_i|^2 - l_i^2 ]^2,
   which is zero exactly at a closed pose.
 * The printed expansion of R has two sign slips (elements (2,3) and (3,1)
@@ -57,7 +58,8 @@ class LamatSweep:
     poses; ``wheel_center`` (N, 3) [m]; ``spin_axis`` (N, 3) unit, outboard;
     ``rod_error`` (N, 5) d_i - l_i [m]; ``max_closure_error_m``
     max |d_i - l_i| over the sweep; ``iterations``, ``evaluations`` (N,)
-    BFGS iterations and F0 evaluations per point; ``rod_names``."""
+    BFGS iterations and F0 evaluations per point; ``success`` (N,) the
+    optimiser's convergence flag; ``rod_names``."""
     z_N: np.ndarray
     x: np.ndarray
     X_WC: np.ndarray
@@ -67,6 +69,7 @@ class LamatSweep:
     max_closure_error_m: float
     iterations: np.ndarray
     evaluations: np.ndarray
+    success: np.ndarray
     rod_names: tuple
 
 
@@ -83,21 +86,6 @@ def _ry(t):
 def _rz(t):
     c, s = np.cos(t), np.sin(t)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def _drx(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[0.0, 0.0, 0.0], [0.0, -s, -c], [0.0, c, -s]])
-
-
-def _dry(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[-s, 0.0, c], [0.0, 0.0, 0.0], [-c, 0.0, -s]])
-
-
-def _drz(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[-s, -c, 0.0], [c, -s, 0.0], [0.0, 0.0, 0.0]])
 
 
 def rotation(alpha, beta, gamma):
@@ -172,11 +160,12 @@ def lamat_f0_sweep(spec, z_values, gtol=GTOL, x0=None, maxiter=2000):
     xs = np.empty((n, 5))
     its = np.empty(n, int)
     nfev = np.empty(n, int)
+    ok = np.empty(n, bool)
     for k, zN in enumerate(z):
         res = minimize(f, x, args=(zN,), jac=True, method="BFGS",
                        options={"gtol": gtol, "maxiter": maxiter})
         x = res.x
-        xs[k], its[k], nfev[k] = x, res.nit, res.nfev
+        xs[k], its[k], nfev[k], ok[k] = x, res.nit, res.nfev, res.success
     X = np.tile(np.eye(4), (n, 1, 1))
     for k in range(n):
         X[k, :3, :3] = rotation(*xs[k, :3])
@@ -188,4 +177,4 @@ def lamat_f0_sweep(spec, z_values, gtol=GTOL, x0=None, maxiter=2000):
                       wheel_center=np.einsum("nij,j->ni", R, c_W) + p,
                       spin_axis=np.einsum("nij,j->ni", R, a_C),
                       rod_error=err, max_closure_error_m=float(np.max(np.abs(err))),
-                      iterations=its, evaluations=nfev, rod_names=names)
+                      iterations=its, evaluations=nfev, success=ok, rod_names=names)

@@ -4,10 +4,12 @@ Exit status 0 on success, 2 on bad input (one message on stderr, no
 traceback, no partial output file)."""
 
 import argparse
+import contextlib
 import json
 import logging
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -41,6 +43,8 @@ def _cmd_kinematics(args):
     from .sweep import RunKinematicSweep
     from .tables import write_columns_csv
 
+    _check_suffix(args.plot, (".png", ".svg", ".pdf", ".jpg"), "--plot")
+    _check_suffix(args.html, (".html", ".htm"), "--html")
     model = MakeSuspensionModel(args.model)
     if args.roll is not None:
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
@@ -51,27 +55,50 @@ def _cmd_kinematics(args):
     result = RunKinematicSweep(model, values, mode, progress=bar,
                                poses=args.html is not None)
     elapsed = time.perf_counter() - t0
-    if args.csv:
-        write_columns_csv(result.columns, args.csv)
-    if args.plot:
-        from .plotting import plot_axle_figure, plot_kc_panels
-        title = f"{model.spec.name} ({mode})"
-        if model.spec.template == "rigid_axle":
-            plot_axle_figure(result.columns, args.plot, title=title)
-        else:
-            plot_kc_panels(result.columns, args.plot, title=title)
-    if args.html:
-        from .animation import WriteSweepAnimationHtml
-        ground = {n: p for n, p in model.body_points["ground"].items()}
-        points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
-        WriteSweepAnimationHtml(points, result.body_poses, args.html, ground_points=ground,
-                                title=f"{model.spec.name} {mode} sweep")
+    with _all_or_nothing() as written:
+        _write_kinematics_outputs(args, model, mode, result, written)
     rep = result.assembly
     print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
           f"(declared {model.spec.mobility}), max residual {result.max_residual_m:.2e} m, "
           f"design residual {rep.design_residual_m:.2e} m, "
           f"{elapsed / len(values) * 1e3:.3f} ms/point")
     return 0
+
+
+def _check_suffix(path, allowed, option):
+    if path is not None and not str(path).lower().endswith(allowed):
+        raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
+
+
+@contextlib.contextmanager
+def _all_or_nothing():
+    """Collect output paths; if any later write fails, remove the earlier
+    ones so that a failed command leaves no output behind."""
+    written = []
+    try:
+        yield written
+    except BaseException:
+        for path in written:
+            Path(path).unlink(missing_ok=True)
+        raise
+
+
+def _write_kinematics_outputs(args, model, mode, result, written):
+    from .tables import write_columns_csv
+    if args.csv:
+        written.append(write_columns_csv(result.columns, args.csv))
+    if args.plot:
+        from .plotting import plot_axle_figure, plot_kc_panels
+        title = f"{model.spec.name} ({mode})"
+        plot = plot_axle_figure if model.spec.template == "rigid_axle" else plot_kc_panels
+        written.append(plot(result.columns, args.plot, title=title))
+    if args.html:
+        from .animation import WriteSweepAnimationHtml
+        ground = {n: p for n, p in model.body_points["ground"].items()}
+        points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
+        written.append(WriteSweepAnimationHtml(points, result.body_poses, args.html,
+                                               ground_points=ground,
+                                               title=f"{model.spec.name} {mode} sweep"))
 
 
 def _cmd_describe(args):

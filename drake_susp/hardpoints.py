@@ -37,6 +37,9 @@ _GUIDED_COUNT = {"SS": 1, "RS": 1, "SC": 2}
 _CHASSIS_COUNT = {"SS": 1, "RS": 2, "SC": 1}
 #: Minimum link length [m]; shorter links are rejected as degenerate.
 _MIN_LINK_LENGTH = 1e-6
+#: Largest distance [m] of a strut top mount from the guided body's strut
+#: axis that assembly may absorb (rounded design data, ~0.01 mm).
+_MAX_STRUT_OFFSET = 5e-4
 _PACKAGE = "drake_susp"
 
 
@@ -358,6 +361,15 @@ class _Parser:
                 length = np.linalg.norm(P[0] - G[0])
                 direction = (P[0] - G[0]) / max(length, 1e-300)
                 default_com = (P[0] + G[1]) / 2
+                u = axis / np.linalg.norm(axis)
+                off = P[0] - G[0] - u * ((P[0] - G[0]) @ u)
+                if np.linalg.norm(off) > _MAX_STRUT_OFFSET:
+                    self.fail(f"{where}.chassis", f"top mount {chassis[0]} lies "
+                              f"{np.linalg.norm(off) * 1e3:.3f} mm off the strut axis "
+                              f"{guided_pts[0]}-{guided_pts[1]} (tolerance "
+                              f"{_MAX_STRUT_OFFSET * 1e3:g} mm)")
+                if any(x.type == "SC" for x in links):
+                    self.fail(f"{where}.type", "the template takes one SC strut")
             else:
                 length = np.linalg.norm(G[0] - P[0])
                 direction = (G[0] - P[0]) / max(length, 1e-300)

@@ -9,6 +9,7 @@ from pydrake.multibody.tree import BodyIndex, JointIndex
 
 from .builder import MakeSuspensionPlant
 from .closure import Driver, LoopClosure
+from .errors import AssemblyError
 from .hardpoints import load_suspension
 from .position import AssembleDesign, SolveOptions
 from .spec import SuspensionSpec
@@ -78,7 +79,14 @@ class SuspensionModel:
         """Assemble the design pose once; returns (q, AssemblyReport)."""
         if self._assembled is None:
             closure = self.MakeClosure([])
-            self._assembled = AssembleDesign(closure, self.q_design, self.n_locked, options)
+            q, report = AssembleDesign(closure, self.q_design, self.n_locked, options)
+            if report.mobility != self.spec.mobility:
+                raise AssemblyError(
+                    f"{self.spec.source_file}: field 'mobility': the links leave "
+                    f"{report.mobility} degree(s) of freedom (constraint rank "
+                    f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
+                    f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
+            self._assembled = q, report
         return self._assembled
 
     def describe(self):

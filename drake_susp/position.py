@@ -19,10 +19,13 @@ __all__ = ["SolveOptions", "AssemblyReport", "AssembleDesign", "SolvePose",
 class SolveOptions:
     """Newton settings.  ``tolerance`` [m or rad] on the max residual;
     ``singular_rcond``: reciprocal condition number below which J is
-    declared singular."""
+    declared singular; ``design_tolerance`` [m]: largest closure residual
+    of the hardpoints as given that assembly may correct (rounded design
+    data close to ~0.01 mm; more is a data error)."""
     tolerance: float = 1e-12
     max_iterations: int = 12
     singular_rcond: float = 1e-10
+    design_tolerance: float = 5e-4
 
 
 @dataclass
@@ -30,8 +33,7 @@ class AssemblyReport:
     """Result of assembling the design pose.
 
     ``design_residual_m``: largest closure residual of the hardpoints as
-    given; ``residual_m``: after assembly; ``correction_m``: largest point
-    displacement needed; ``mobility``: n_v - rank(J_c) - locked inputs;
+    given; ``residual_m``: after assembly; ``mobility``: n_v - rank(J_c) - locked inputs;
     ``link_residuals_m``: per link, as given."""
     design_residual_m: float
     residual_m: float
@@ -60,6 +62,12 @@ def AssembleDesign(closure, q0, n_locked, options=SolveOptions()):
     targets = r[lock_rows].copy()
     design = float(np.max(np.abs(r[:nc]))) if nc else 0.0
     link_res = closure.link_residuals(r)
+    if design > options.design_tolerance:
+        worst = max(link_res, key=link_res.get)
+        raise AssemblyError(f"design geometry cannot assemble: link '{worst}' misses its "
+                            f"guided-body point by {link_res[worst] * 1e3:.3f} mm at the "
+                            f"design pose (tolerance {options.design_tolerance * 1e3:g} mm)",
+                            link=worst, travel=0.0, residual=link_res[worst])
     q = q0.copy()
     for it in range(1, 50):
         e = np.concatenate([r[:nc], r[lock_rows] - targets])

@@ -240,6 +240,9 @@ def LinearizeVehicle(params):
     _, K_d, B_d = CalcGeneralizedForceJacobians(vp)
     _, Ke_d, Be_d = CalcGeneralizedForceJacobians(el)
     timings["autodiff_K_B"] = time.perf_counter() - t0
+    K = _paper(vp, K_d)
+    _check_mass_matrix(params, vp.coordinates, M)
+    _check_stability(params, vp.coordinates, M, 0.5 * (K + K.T))
 
     t0 = time.perf_counter()
     diagram, _ = MakeVehicleDiagram(vp)
@@ -253,11 +256,8 @@ def LinearizeVehicle(params):
     idx = np.concatenate([vp.q_index, n + vp.q_index])
     A = lin.A()[np.ix_(idx, idx)]
     B_road = lin.B()[idx, :]
-    K = _paper(vp, K_d)
     K_el = _paper(el, Ke_d)
     B = _paper(vp, B_d)
-    _check_mass_matrix(params, vp.coordinates, M)
-    _check_stability(params, vp.coordinates, M, 0.5 * (K + K.T))
     wheel_x = np.array([
         vp.layout.point(s.body_b, s.p_b)[0]
         for w in vp.layout.wheels for s in vp.layout.springs

@@ -46,7 +46,7 @@ parameters:
   H: {value: 0.25, source: "typical value: arm pivots about 0.3 m above ground, sprung CG about 0.55 m (gillespie)"}
   hcf: {value: 0.35, source: "typical value: installed spring length (model only: preload geometric stiffness)"}
   hcb: {value: 0.30, source: "typical value: installed spring length (model only)"}
-  Lgz: {value: 0.30, source: "model only: length of the vertical tyre spring line (preload geometric stiffness only)"}
+  Lgz: {value: 10.0, source: "model only: long vertical tyre spring line so the tyre force stays (nearly) vertical when the contact moves sideways; its preload adds only preload/Lgz of transverse stiffness"}
   Lgy: {value: 0.30, source: "model only: length of the lateral tyre spring line"}
   cgz: {value: 200000.0, source: "typical value: passenger tyre vertical rate about 200 N/mm (gillespie)"}
   cgy: {value: 120000.0, source: "typical value: passenger tyre lateral carcass rate about 120 N/mm (reimpell)"}

@@ -1,0 +1,54 @@
+"""Ride simulation on an ISO 8608 road: vehicle Diagram + road source + logger -> CSV.
+
+    /work/venv/bin/python diagrams/ride_response.py [MODEL] [--class C]
+        [--speed 20] [--duration 5] [--linear] [--seed 0] [--out ride.csv]
+
+MODEL: shipped name (default kunchev_fig1) or parameter file. The full
+preloaded MultibodyPlant is simulated (or, with --linear, its Drake
+linearisation). CSV columns: t [s], the paper's coordinates [m, rad], the
+road height under each wheel [m]. Logic: drake_susp.modal.ride_response.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import numpy as np  # noqa: E402
+from pydrake.systems.analysis import Simulator  # noqa: E402
+
+from drake_susp.fileio import atomic_output  # noqa: E402
+from drake_susp.modal.ride_response import MakeRideSimulationDiagram  # noqa: E402
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("model", nargs="?", default="kunchev_fig1")
+    ap.add_argument("--class", dest="road_class", default="C")
+    ap.add_argument("--speed", type=float, default=20.0)
+    ap.add_argument("--duration", type=float, default=5.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--linear", action="store_true")
+    ap.add_argument("--out", default="ride_response.csv")
+    a = ap.parse_args(argv)
+    sim = MakeRideSimulationDiagram(a.model, a.road_class, a.speed, a.seed, linear=a.linear)
+    simulator = Simulator(sim.diagram)
+    simulator.get_mutable_integrator().set_target_accuracy(1e-6)
+    simulator.AdvanceTo(a.duration)
+    ctx = simulator.get_context()
+    slog = sim.state_logger.FindLog(ctx)
+    rlog = sim.road_logger.FindLog(ctx)
+    t = slog.sample_times()
+    q = slog.data()[sim.q_index, :].T
+    h = np.array([np.interp(t, rlog.sample_times(), row) for row in rlog.data()]).T
+    header = ",".join(["t"] + list(sim.coordinates) + [f"road_{w}" for w in sim.wheels])
+    with atomic_output(a.out) as tmp:
+        np.savetxt(tmp, np.column_stack([t, q, h]), delimiter=",", header=header, comments="")
+    print(f"wrote {a.out}: {t.size} samples, RMS z0 = "
+          f"{np.sqrt(np.mean(q[:, 0] ** 2)):.4g} m")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,261 @@
+"""Natural frequencies, damping ratios and labelled mode shapes.
+
+Undamped modes: generalized symmetric eigenproblem K phi = omega^2 M phi with
+the total (elastic + geometric) K of the linearisation. Damped modes:
+eigenvalues lambda of Drake's linearised A; each undamped mode is paired
+with the eigenvalue whose eigenvector matches it best (mass-weighted MAC,
+optimal assignment), giving f_d = Im(lambda)/2pi and zeta = -Re(lambda)/|lambda|.
+
+Energy shares: the modal kinetic energy phi^T M phi is split body by body
+(M = sum_b J_b^T I_b J_b with J_b the spatial Jacobian of body b at its CG)
+and, within a body, by velocity component in the body's principal axes:
+  * sprung mass: v_z -> bounce, omega_x -> roll, omega_y -> pitch,
+    v_y -> lateral, omega_z -> yaw (v_x -> bounce: it only appears if the
+    CG is off the rotation centre, which it is not);
+  * the two arms of an axle: in-phase (mirror-symmetric) part -> <axle>_hop,
+    anti-phase part -> <axle>_tramp (exact split: KE_L + KE_R = KE_sym +
+    KE_anti for mirror-image arms); a beam axle: v_z, omega_y, v_x -> rear_hop,
+    omega_x, v_y, omega_z -> rear_tramp; the quarter car wheel -> wheel_hop;
+  * power unit -> power_unit; seats -> seat.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg
+from scipy.optimize import linear_sum_assignment
+
+from drake_susp.modal.closed_form import (
+    closed_form_matrices,
+    compare_with_closed_form,
+    paper_assumption_parameters,
+)
+from drake_susp.modal.linearize import LinearVehicleModel, LinearizeVehicle
+from drake_susp.modal.params import VehicleParameters, load_vehicle_parameters
+
+__all__ = [
+    "ModalResult",
+    "ComputeModes",
+    "ENERGY_CATEGORIES",
+    "solve_eigenproblems",
+    "modal_energy_shares",
+]
+
+ENERGY_CATEGORIES = ("bounce", "pitch", "roll", "lateral", "yaw", "front_hop", "front_tramp",
+                     "rear_hop", "rear_tramp", "wheel_hop", "power_unit", "seat")
+
+
+@dataclass
+class ModalResult:
+    """Modal analysis of one vehicle model.
+
+    All arrays follow ``coordinates`` (the paper's generalized coordinates,
+    SI: m and rad). Modes are sorted by undamped natural frequency.
+
+    Attributes:
+        model: model name or file.
+        scheme: parameter scheme.
+        coordinates: generalized coordinate names (n,).
+        frequencies_hz: undamped natural frequencies f_n [Hz] (n,).
+        damped_frequencies_hz: damped frequencies f_d = Im(lambda)/2pi [Hz]
+            (n,); 0 for an overdamped mode.
+        damping_ratios: zeta = -Re(lambda)/|lambda| [-] (n,); NaN for an
+            overdamped mode (real eigenvalue pair).
+        eigenvalues: the paired eigenvalue lambda of A [1/s] (n,).
+        mode_shapes: undamped mode shapes as columns (n, n), mass-normalised
+            (phi^T M phi = 1 [kg m^2 units]), sign chosen so that the entry
+            of largest |phi_j| sqrt(M_jj) is positive.
+        dominant_coordinates: per mode, the coordinate with the largest
+            |phi_j| sqrt(M_jj).
+        labels: per mode, the energy category with the largest share.
+        energy_shares: per mode, dict category -> modal kinetic-energy
+            fraction (sums to 1).
+        M, K, B: mass, total stiffness, damping (n, n) [SI].
+        K_elastic, K_geometric: split of K (see linearize).
+        A: state matrix (2n, 2n) of [q; v].
+        parameters: symbol -> value [SI].
+        parameter_sources: symbol -> source note.
+        equilibrium_residual: max |generalized force| at the equilibrium [N, N m].
+        closed_form: ClosedFormCheck at the paper-assumption configuration
+            (H = Hd = 0), or None.
+        closed_form_actual: ClosedFormCheck with the file's own parameters
+            (lists where H != 0 makes the multibody model differ), or None.
+        timings: step -> seconds.
+        linear_model: the LinearVehicleModel (for ride response).
+    """
+
+    model: str
+    scheme: str
+    coordinates: tuple
+    frequencies_hz: np.ndarray
+    damped_frequencies_hz: np.ndarray
+    damping_ratios: np.ndarray
+    eigenvalues: np.ndarray
+    mode_shapes: np.ndarray
+    dominant_coordinates: list
+    labels: list
+    energy_shares: list
+    M: np.ndarray
+    K: np.ndarray
+    B: np.ndarray
+    K_elastic: np.ndarray
+    K_geometric: np.ndarray
+    A: np.ndarray
+    parameters: dict
+    parameter_sources: dict = field(default_factory=dict)
+    equilibrium_residual: float = 0.0
+    closed_form: object = None
+    closed_form_actual: object = None
+    timings: dict = field(default_factory=dict)
+    linear_model: object = None
+
+    @property
+    def num_dof(self):
+        return len(self.coordinates)
+
+
+def solve_eigenproblems(M, K, A):
+    """The eigen step: (omega^2, Phi) of (K, M) and (lambda, V) of A."""
+    w2, Phi = scipy.linalg.eigh(K, M, check_finite=False)
+    lam, V = scipy.linalg.eig(A, check_finite=False)
+    return w2, Phi, lam, V
+
+
+def _pair_modes(M, Phi, lam, V, n):
+    """Index into lam of the eigenvalue paired with each undamped mode."""
+    cand = np.nonzero(lam.imag >= -1e-12 * np.maximum(np.abs(lam), 1.0))[0]
+    X = V[:n, cand]
+    num = np.abs(Phi.T @ M @ X) ** 2
+    den = np.outer(np.einsum("ij,ij->j", Phi, M @ Phi),
+                   np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
+    mac = num / den
+    rows, cols = linear_sum_assignment(-mac)
+    out = np.empty(n, dtype=int)
+    out[rows] = cand[cols]
+    return out
+
+
+def _body_jacobians(vp):
+    """Per massive body: (BodySpec, 6 x n spatial Jacobian at the CG, paper order)."""
+    from pydrake.multibody.tree import JacobianWrtVariable
+
+    plant = vp.plant
+    ctx = plant.CreateDefaultContext()
+    out = []
+    for b in vp.layout.bodies:
+        if b.mass <= 0.0:
+            continue
+        J = plant.CalcJacobianSpatialVelocity(
+            ctx, JacobianWrtVariable.kV, vp.bodies[b.name].body_frame(),
+            np.asarray(b.p_com, float).reshape(3, 1), plant.world_frame(), plant.world_frame())
+        out.append((b, J[:, vp.q_index]))
+    return out
+
+
+_MIRROR = np.array([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0])   # (wx, wy, wz, vx, vy, vz) under y -> -y
+
+
+def modal_energy_shares(body_jacobians, phi):
+    """Energy category -> fraction of the kinetic energy of mode shape phi."""
+    e = dict.fromkeys(ENERGY_CATEGORIES, 0.0)
+    pairs = {}
+    for b, J in body_jacobians:
+        u = J @ phi                                   # (wx, wy, wz, vx, vy, vz)
+        w = np.concatenate([b.inertia, [b.mass] * 3])
+        if b.category == "body":
+            e["roll"] += w[0] * u[0] ** 2
+            e["pitch"] += w[1] * u[1] ** 2
+            e["yaw"] += w[2] * u[2] ** 2
+            e["bounce"] += w[3] * u[3] ** 2 + w[5] * u[5] ** 2
+            e["lateral"] += w[4] * u[4] ** 2
+        elif b.category == "arm" and b.side == 0:
+            e["wheel_hop"] += float(w @ u ** 2)
+        elif b.category == "arm":
+            pairs.setdefault(b.axle, {})[b.side] = (w, u)
+        elif b.category == "beam":
+            e["rear_hop"] += w[1] * u[1] ** 2 + w[3] * u[3] ** 2 + w[5] * u[5] ** 2
+            e["rear_tramp"] += w[0] * u[0] ** 2 + w[2] * u[2] ** 2 + w[4] * u[4] ** 2
+        elif b.category == "power_unit":
+            e["power_unit"] += float(w @ u ** 2)
+        elif b.category == "seat":
+            e["seat"] += float(w @ u ** 2)
+    for axle, sides in pairs.items():
+        (w, uL), (_, uR) = sides[1], sides[-1]
+        s = 0.5 * (uL + _MIRROR * uR)
+        a = 0.5 * (uL - _MIRROR * uR)
+        e[f"{axle}_hop"] += 2.0 * float(w @ s ** 2)
+        e[f"{axle}_tramp"] += 2.0 * float(w @ a ** 2)
+    total = sum(e.values())
+    return {k: v / total for k, v in e.items() if v / total > 1e-12}
+
+
+def ComputeModes(model, *, closed_form_check=True):
+    """Modal analysis of a vehicle model.
+
+    Args:
+        model: shipped model name ('kunchev_fig1' ... 'kunchev_fig6',
+            'quarter_car'), a parameter file path, VehicleParameters, or an
+            existing LinearVehicleModel.
+        closed_form_check: also compare Drake's M, K_elastic, B with the
+            paper's closed form (closed_form module), both at the
+            paper-assumption configuration (H = Hd = 0) and with the file's
+            own parameters.
+
+    Returns: ModalResult.
+    """
+    if isinstance(model, LinearVehicleModel):
+        lm = model
+    else:
+        params = model if isinstance(model, VehicleParameters) else \
+            load_vehicle_parameters(model)
+        lm = LinearizeVehicle(params)
+    params = lm.params
+    n = lm.num_dof
+    timings = dict(lm.timings)
+
+    t0 = time.perf_counter()
+    Ksym = 0.5 * (lm.K + lm.K.T)
+    w2, Phi, lam, V = solve_eigenproblems(lm.M, Ksym, lm.A)
+    timings["eigen"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    scale = np.sqrt(np.diag(lm.M))
+    for k in range(n):
+        j = int(np.argmax(np.abs(Phi[:, k]) * scale))
+        if Phi[j, k] < 0:
+            Phi[:, k] *= -1.0
+    pair = _pair_modes(lm.M, Phi, lam, V, n)
+    lam_m = lam[pair]
+    f_n = np.sqrt(np.maximum(w2, 0.0)) / (2 * np.pi)
+    f_d = np.abs(lam_m.imag) / (2 * np.pi)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        zeta = np.where(np.abs(lam_m.imag) > 0, -lam_m.real / np.abs(lam_m), np.nan)
+    bj = _body_jacobians(lm.vehicle)
+    shares = [modal_energy_shares(bj, Phi[:, k]) for k in range(n)]
+    labels = [max(s, key=s.get) for s in shares]
+    dominant = [lm.coordinates[int(np.argmax(np.abs(Phi[:, k]) * scale))] for k in range(n)]
+    timings["labelling"] = time.perf_counter() - t0
+
+    cf = cf_actual = None
+    if closed_form_check:
+        t0 = time.perf_counter()
+        pa = paper_assumption_parameters(params)
+        lm0 = lm if pa is params else LinearizeVehicle(pa)
+        cf = compare_with_closed_form(lm0.coordinates, lm0.M, lm0.K_elastic, lm0.B,
+                                      closed_form_matrices(pa),
+                                      note="paper assumptions: H = Hd = Hd_i = 0")
+        cf_actual = compare_with_closed_form(lm.coordinates, lm.M, lm.K_elastic, lm.B,
+                                             closed_form_matrices(params),
+                                             note="parameters as in the file")
+        timings["closed_form_check"] = time.perf_counter() - t0
+
+    return ModalResult(
+        model=str(params.path), scheme=params.scheme, coordinates=lm.coordinates,
+        frequencies_hz=f_n, damped_frequencies_hz=f_d, damping_ratios=zeta,
+        eigenvalues=lam_m, mode_shapes=Phi, dominant_coordinates=dominant, labels=labels,
+        energy_shares=shares, M=lm.M, K=lm.K, B=lm.B, K_elastic=lm.K_elastic,
+        K_geometric=lm.K_geometric, A=lm.A, parameters=dict(params.values),
+        parameter_sources=dict(params.sources),
+        equilibrium_residual=lm.equilibrium.residual_norm, closed_form=cf,
+        closed_form_actual=cf_actual, timings=timings, linear_model=lm)
