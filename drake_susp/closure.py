@@ -77,6 +77,11 @@ class PointKinematics:
             self._offsets = None
         return self.sets[body_name]
 
+    @property
+    def layout(self):
+        """Changes whenever a point is added (invalidates cached indices)."""
+        return tuple(len(s.names) for s in self.sets.values())
+
     def _layout(self):
         offsets, k = {}, 0
         for name, s in self.sets.items():
@@ -158,9 +163,6 @@ class LoopClosure:
             [d.name for d in self.drivers]
 
     # -- configuration ---------------------------------------------------
-    def set_positions(self, q):
-        self.plant.SetPositions(self.context, q)
-
     def positions(self):
         return self.plant.GetPositions(self.context)
 
@@ -176,39 +178,54 @@ class LoopClosure:
         iB = np.array([kin.gid(b, pb) for _, _, b, pb in self._pairs], int)
         rows = lambda i: (3 * i[:, None] + np.arange(3)).ravel()
         self._iA, self._iB, self._rA, self._rB = iA, iB, rows(iA), rows(iB)
-        self._dz = [(k, kin.gid(d.body, d.point)) for k, d in enumerate(self.drivers)
-                    if d.kind == "point_z"]
-        self._layout_key = tuple(len(s.names) for s in kin.sets.values())
+        nc = self.n_constraints
+        self._dz = [(nc + k, 3 * kin.gid(d.body, d.point) + 2)
+                    for k, d in enumerate(self.drivers) if d.kind == "point_z"]
+        self._roll = [(nc + k, kin.gid(d.body, "_origin"))
+                      for k, d in enumerate(self.drivers) if d.kind == "roll"]
+        self._joint = [(nc + k, d.q_index) for k, d in enumerate(self.drivers)
+                       if d.kind == "joint"]
+        self._J0 = np.zeros((self.n_rows, self.nv))
+        for k, d in enumerate(self.drivers):
+            if d.kind == "joint":
+                self._J0[nc + k, d.index] = 1.0
+        self._layout = kin.layout
+
+    def set_positions(self, q):
+        self._q = q
+        self.plant.SetPositions(self.context, q)
 
     def evaluate(self, jacobians=True):
         """Return (r, J): r = [closure (3 per ball); driver values], J its
         Jacobian w.r.t. v (n_rows x nv).  Driver values are raw (not minus
-        targets)."""
+        targets).  The positions must have been set with set_positions."""
         kin = self.kin
         kin.update(jacobians)
-        if getattr(self, "_layout_key", None) != tuple(len(s.names) for s in kin.sets.values()):
+        if getattr(self, "_layout", None) != kin.layout:
             self._index()
         nc = self.n_constraints
+        P = kin.P
         r = np.empty(self.n_rows)
-        r[:nc] = (kin.P[:, self._iA] - kin.P[:, self._iB]).T.ravel()
+        r[:nc] = (P[:, self._iA] - P[:, self._iB]).T.ravel()
         J = None
         if jacobians:
-            J = np.zeros((self.n_rows, self.nv))
-            J[:nc] = kin.J[self._rA] - kin.J[self._rB]
-        for k, i in self._dz:
-            r[nc + k] = kin.P[2, i]
+            KJ = kin.J
+            J = self._J0.copy()
+            J[:nc] = KJ[self._rA] - KJ[self._rB]
+        for row, i in self._dz:
+            r[row] = P[2, i // 3]
             if jacobians:
-                J[nc + k] = kin.J[3 * i + 2]
-        for k, d in enumerate(self.drivers):
-            if d.kind == "roll":
-                R = kin.rotation(d.body)
-                r[nc + k] = np.arctan2(R[2, 1], R[2, 2])
-                if jacobians:
-                    J[nc + k] = _roll_rate_row(R) @ kin.angular_jacobian(d.body)
-            elif d.kind == "joint":
-                r[nc + k] = self.plant.GetPositions(self.context)[d.q_index]
-                if jacobians:
-                    J[nc + k, d.index] = 1.0
+                J[row] = KJ[i]
+        for row, i in self._roll:
+            # phi_X = atan2(R21, R22), R columns from the origin and axis points.
+            o, ey, ez = P[:, i], P[:, i + 2], P[:, i + 3]
+            R21, R22 = ey[2] - o[2], ez[2] - o[2]
+            r[row] = np.arctan2(R21, R22)
+            if jacobians:
+                J[row] = (R22 * (KJ[3 * (i + 2) + 2] - KJ[3 * i + 2])
+                          - R21 * (KJ[3 * (i + 3) + 2] - KJ[3 * i + 2])) / (R21 ** 2 + R22 ** 2)
+        for row, iq in self._joint:
+            r[row] = self._q[iq]
         return r, J
 
     def link_residuals(self, r):
