@@ -16,6 +16,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 __all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure"]
 
 _EYE = np.eye(3)
+_KV = JacobianWrtVariable.kV
 
 
 @dataclass(frozen=True)
@@ -37,9 +38,9 @@ class Driver:
 class PointSet:
     """Named points on one body, evaluated together."""
 
-    def __init__(self, plant, body_name, model_instance=None):
-        self.body = plant.GetBodyByName(body_name) if model_instance is None else \
-            plant.GetBodyByName(body_name, model_instance)
+    def __init__(self, plant, body_name, on_change=None):
+        self.on_change = on_change
+        self.body = plant.GetBodyByName(body_name)
         self.frame = self.body.body_frame()
         self.names = []
         self._p = []
@@ -54,6 +55,8 @@ class PointSet:
         self.names.append(name)
         self._p.append(np.asarray(p_B, float))
         self.P = np.array(self._p).T.copy()
+        if self.on_change is not None:
+            self.on_change()
         return self.index[name]
 
 
@@ -73,9 +76,12 @@ class PointKinematics:
 
     def points(self, body_name):
         if body_name not in self.sets:
-            self.sets[body_name] = PointSet(self.plant, body_name)
+            self.sets[body_name] = PointSet(self.plant, body_name, self._invalidate)
             self._offsets = None
         return self.sets[body_name]
+
+    def _invalidate(self):
+        self._offsets = None
 
     @property
     def layout(self):
@@ -88,7 +94,9 @@ class PointKinematics:
             offsets[name] = k
             k += len(s.names)
         self._offsets = offsets
-        self._sizes = [len(s.names) for s in self.sets.values()]
+        self._slices = [(s.frame, s.P, offsets[n], offsets[n] + len(s.names))
+                        for n, s in self.sets.items()]
+        self._K = k
 
     def gid(self, body, point):
         """Global column of ``point`` on ``body`` in P."""
@@ -100,11 +108,16 @@ class PointKinematics:
         if self._offsets is None:
             self._layout()
         plant, ctx, W = self.plant, self.context, self.world
-        sets = self.sets.values()
-        self.P = np.hstack([plant.CalcPointsPositions(ctx, s.frame, s.P, W) for s in sets])
+        P = np.empty((3, self._K))
+        for frame, p, a, b in self._slices:
+            P[:, a:b] = plant.CalcPointsPositions(ctx, frame, p, W)
+        self.P = P
         if jacobians:
-            self.J = np.vstack([plant.CalcJacobianTranslationalVelocity(
-                ctx, JacobianWrtVariable.kV, s.frame, s.P, W, W) for s in sets])
+            J = np.empty((3 * self._K, plant.num_velocities()))
+            for frame, p, a, b in self._slices:
+                J[3 * a:3 * b] = plant.CalcJacobianTranslationalVelocity(
+                    ctx, _KV, frame, p, W, W)
+            self.J = J
 
     def position(self, body, point):
         return self.P[:, self.gid(body, point)]

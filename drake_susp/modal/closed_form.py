@@ -51,7 +51,7 @@ the energies (T, Pi, R of eqs. 69-71 and 104-106) and marked "DERIVED" below:
   * M6(9,9): eq. (104) keeps only the lateral velocity of the arm CGs in yaw.
     A yawing body also moves the arm CGs longitudinally by (b + Lmp) theta0',
     so we add 2mp(bf + Lmpf)^2 + 2mp(bb + Lmpb)^2 (DERIVED correction; it
-    does not depend on H and is about 2.6 % of M(9,9) for the shipped car).
+    does not depend on H and is about 3.2 % of M(9,9) for the shipped car).
 
 Units: SI; rows/columns follow ``plants.COORDINATES`` (Fig. 5: seats appended).
 """

@@ -1,12 +1,21 @@
 """Equilibrium, linearisation routes and geometric stiffness."""
 
+import functools
+
 import numpy as np
 import pytest
-from conftest import linear_model
 
 from drake_susp.modal import LinearizeVehicle, load_vehicle_parameters
 
+KUNCHEV = tuple(f"kunchev_fig{i}" for i in range(1, 7))
 
+
+@functools.lru_cache(maxsize=None)
+def linear_model(name):
+    return LinearizeVehicle(load_vehicle_parameters(name))
+
+
+@pytest.mark.parametrize("kunchev_name", KUNCHEV)
 def test_design_pose_is_equilibrium(kunchev_name):
     lm = linear_model(kunchev_name)
     eq = lm.equilibrium
@@ -21,6 +30,7 @@ def test_design_pose_is_equilibrium(kunchev_name):
     assert -sum(tyres) == pytest.approx(total, rel=1e-10)
 
 
+@pytest.mark.parametrize("kunchev_name", KUNCHEV)
 def test_drake_linearize_matches_mass_stiffness_damping(kunchev_name):
     """A from Drake Linearize vs [[0, I], [-M^-1 K, -M^-1 B]] with K, B from AutoDiff."""
     lm = linear_model(kunchev_name)

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from conftest import KUNCHEV
 
 from drake_susp.modal import (
     ComputeModes,
@@ -11,6 +10,8 @@ from drake_susp.modal import (
     quarter_car_frequencies,
 )
 from drake_susp.modal.modes import _body_jacobians
+
+KUNCHEV = tuple(f"kunchev_fig{i}" for i in range(1, 7))
 
 DAMPING_KEYS = ("betarf", "betarb", "betade", "c_s", "c_t")
 
@@ -56,6 +57,7 @@ def test_quarter_car_damped_eigenvalues_are_characteristic_roots():
     assert np.allclose(np.sort(r.damping_ratios), np.sort(-roots.real / wn), rtol=1e-9)
 
 
+@pytest.mark.parametrize("kunchev_name", KUNCHEV)
 def test_body_kinetic_energy_sums_to_mass_matrix(kunchev_name):
     """sum_b J_b^T diag(I_b, m_b) J_b from Drake's spatial Jacobians equals CalcMassMatrix."""
     lm = LinearizeVehicle(kunchev_name)

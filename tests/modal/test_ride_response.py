@@ -1,13 +1,24 @@
 """Road-input FRFs and ISO 8608 RMS through the ride module."""
 
+import functools
+
 import numpy as np
 import pytest
-from conftest import linear_model
 
-from drake_susp.modal import MakeRoadInputModel, ride_rms, road_frf
+from drake_susp.modal import (
+    LinearizeVehicle,
+    MakeRoadInputModel,
+    load_vehicle_parameters,
+    ride_rms,
+    road_frf,
+)
 from drake_susp.modal.ride_response import heave_transmissibility
 from drake_susp.ride.iso2631 import weighting_response
 from drake_susp.ride.iso8608 import ISO8608_BAND, temporal_psd
+
+@functools.lru_cache(maxsize=None)
+def linear_model(name):
+    return LinearizeVehicle(load_vehicle_parameters(name))
 
 
 def _quarter_closed_form(v, f):
