@@ -2,8 +2,6 @@
 analyses measure.  Built from a data file (builder route) or loaded from the
 generated SDFormat file (parser route); both expose the same interface."""
 
-from dataclasses import dataclass
-
 import numpy as np
 from pydrake.multibody.tree import BodyIndex, JointIndex
 
@@ -13,19 +11,9 @@ from .errors import AssemblyError
 from .hardpoints import load_suspension
 from .position import AssembleDesign, SolveOptions
 from .spec import SuspensionSpec
-from .topology import GROUND, RACK, MakeTopology
+from .topology import GROUND, BallDef
 
 __all__ = ["SuspensionModel", "MakeSuspensionModel"]
-
-
-@dataclass
-class _Ball:
-    name: str
-    link: str
-    body_A: str
-    p_AP: np.ndarray
-    body_B: str
-    p_BQ: np.ndarray
 
 
 class SuspensionModel:
@@ -42,10 +30,8 @@ class SuspensionModel:
         self.spec = spec
         self.plant = plant
         self.context = plant.CreateDefaultContext()
-        self.balls = [b if isinstance(b, _Ball) else _Ball(b.name, b.link, b.body_A,
-                                                           np.asarray(b.p_AP), b.body_B,
-                                                           np.asarray(b.p_BQ))
-                      for b in balls]
+        self.balls = [BallDef(b.name, b.link, b.body_A, np.asarray(b.p_AP, float), b.body_B,
+                              np.asarray(b.p_BQ, float)) for b in balls]
         self.springs = springs
         self.body_points = body_points
         self.guided = spec.guided.name
