@@ -63,12 +63,11 @@ def plot_transmissibility(rim, title="", speed=None, f_hz=None):
                [i for i, s in enumerate(names) if s.startswith("tyre_load_")])]
     fig, axes = plt.subplots(len(groups), 2, figsize=(12, 3.2 * len(groups)), squeeze=False)
     for g, (label, idx) in enumerate(groups):
-        for i in idx:
-            axes[g][0].loglog(f, np.abs(Hh[:, i]) + 1e-300, label=names[i])
-            if Hv is not None:
-                axes[g][0].loglog(f, np.abs(Hv[:, i]) + 1e-300, "--", lw=0.8,
-                                  label=f"{names[i]} (V={speed:g} m/s)")
-            axes[g][1].loglog(f, np.abs(Hw[:, i, k_fl]) + 1e-300, label=names[i])
+        left = [(np.abs(Hh[:, i]), "-", names[i]) for i in idx]
+        if Hv is not None:
+            left += [(np.abs(Hv[:, i]), "--", f"{names[i]} (V={speed:g} m/s)") for i in idx]
+        _loglog_panel(axes[g][0], f, left)
+        _loglog_panel(axes[g][1], f, [(np.abs(Hw[:, i, k_fl]), "-", names[i]) for i in idx])
         axes[g][0].set_title(f"all wheels, in phase: {label}", fontsize=9)
         axes[g][1].set_title(f"{rim.wheels[k_fl]} wheel only: {label}", fontsize=9)
         for ax in axes[g]:
@@ -79,6 +78,18 @@ def plot_transmissibility(rim, title="", speed=None, f_hz=None):
     fig.suptitle(title or "road-input transmissibility", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def _loglog_panel(ax, f, curves, floor=1e-8):
+    """Log-log curves; a curve that is zero by symmetry (peak below
+    ``floor`` times the panel's peak) is listed in the legend, not drawn."""
+    peak = max((c.max() for c, _, _ in curves), default=0.0)
+    for c, style, name in curves:
+        if c.max() < floor * peak:
+            ax.plot([], [], style, label=f"{name} (zero)")
+            continue
+        ax.loglog(f, np.maximum(c, floor * peak), style, lw=0.8 if style == "--" else 1.2,
+                  label=name)
 
 
 def save_figure(fig, path, dpi=110):
