@@ -11,15 +11,17 @@ road height under each wheel [m]. Logic: drake_susp.modal.ride_response.
 
 import argparse
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+import numpy as np
+from pydrake.systems.analysis import Simulator
 
-import numpy as np  # noqa: E402
-from pydrake.systems.analysis import Simulator  # noqa: E402
+from drake_susp.errors import SimulationDivergedError
+from drake_susp.fileio import atomic_output
+from drake_susp.modal.ride_response import MakeRideSimulationDiagram
+from drake_susp.progress import ProgressBar
 
-from drake_susp.fileio import atomic_output  # noqa: E402
-from drake_susp.modal.ride_response import MakeRideSimulationDiagram  # noqa: E402
+#: Simulated time is advanced in this many chunks (progress and divergence checks).
+_CHUNKS = 50
 
 
 def main(argv=None):
@@ -32,11 +34,26 @@ def main(argv=None):
     ap.add_argument("--linear", action="store_true")
     ap.add_argument("--out", default="ride_response.csv")
     a = ap.parse_args(argv)
+    try:
+        return run(a)
+    except (ValueError, RuntimeError, OSError) as exc:
+        print(f"ride_response: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def run(a):
     sim = MakeRideSimulationDiagram(a.model, a.road_class, a.speed, a.seed, linear=a.linear)
     simulator = Simulator(sim.diagram)
     simulator.get_mutable_integrator().set_target_accuracy(1e-6)
-    simulator.AdvanceTo(a.duration)
     ctx = simulator.get_context()
+    bar = ProgressBar(f"{a.model} class {a.road_class} at {a.speed:g} m/s")
+    for k in range(1, _CHUNKS + 1):
+        simulator.AdvanceTo(a.duration * k / _CHUNKS)
+        x = ctx.get_continuous_state_vector().CopyToVector()
+        if not np.all(np.isfinite(x)) or np.max(np.abs(x)) > 1e3:
+            raise SimulationDivergedError(f"{a.model}: field 'state': the simulation diverged "
+                                          f"at t = {ctx.get_time():.3f} s")
+        bar(k, _CHUNKS)
     slog = sim.state_logger.FindLog(ctx)
     rlog = sim.road_logger.FindLog(ctx)
     t = slog.sample_times()
