@@ -70,6 +70,17 @@ def _AddBodyGeometry(meshcat, path, points, segments, rgba, point_radius,
         meshcat.SetTransform(f"{path}/links/{a}--{b}", X)
 
 
+def _AimCamera(meshcat, ground_points):
+    """Look at the hardpoints' centre from the front-left, above, at a
+    distance that fits them (Drake's z-up world frame)."""
+    if not ground_points:
+        return
+    P = np.array([np.asarray(p, float) for p in ground_points.values()])
+    centre = P.mean(axis=0)
+    size = max(float(np.ptp(P, axis=0).max()), 0.2)
+    meshcat.SetCameraPose(centre + size * np.array([1.6, 1.2, 0.8]), centre)
+
+
 def _pose(X):
     """RigidTransform from a 4x4 homogeneous matrix, the rotation projected
     onto SO(3) (sweep poses carry solver round-off)."""
@@ -135,6 +146,7 @@ def WriteSweepAnimationHtml(body_points, body_poses, path, fps=30,
         for name, p in (ground_points or {}).items():
             meshcat.SetObject(f"{_ROOT}/ground/{name}", Sphere(point_radius), _GROUND_RGBA)
             meshcat.SetTransform(f"{_ROOT}/ground/{name}", RigidTransform(np.asarray(p, float)))
+        _AimCamera(meshcat, ground_points)
 
         meshcat.StartRecording(fps, set_visualizations_while_recording=False)
         for i in range(n_frames):
