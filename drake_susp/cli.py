@@ -4,18 +4,19 @@ Exit status 0 on success, 2 on bad input (one message on stderr, no
 traceback, no partial output file)."""
 
 import argparse
-import contextlib
 import json
 import logging
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
 from .errors import AssemblyError, SimulationDivergedError, SuspensionDataError
+from .fileio import staged_outputs
 
 __all__ = ["main", "parse_range"]
+
+_DEFAULT_TRAVEL = "-80:80:1"
 
 
 def parse_range(text, what="travel"):
@@ -25,6 +26,8 @@ def parse_range(text, what="travel"):
         nums = [float(p) for p in parts]
     except ValueError:
         raise ValueError(f"--{what} '{text}': expected start:stop:step numbers") from None
+    if not all(np.isfinite(nums)):
+        raise ValueError(f"--{what} '{text}': values must be finite numbers")
     if len(nums) == 2:
         nums.append(1.0)
     if len(nums) != 3 or nums[2] <= 0 or nums[1] < nums[0]:
@@ -41,22 +44,25 @@ def _cmd_kinematics(args):
     from .model import MakeSuspensionModel
     from .progress import ProgressBar
     from .sweep import RunKinematicSweep
-    from .tables import write_columns_csv
 
     _check_suffix(args.plot, (".png", ".svg", ".pdf", ".jpg"), "--plot")
     _check_suffix(args.html, (".html", ".htm"), "--html")
     model = MakeSuspensionModel(args.model)
     if args.roll is not None:
+        if args.travel is not None or args.mode is not None:
+            raise ValueError("--roll prescribes roll at constant heave; do not combine it "
+                             "with --travel or --mode")
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
     else:
-        mode, values = args.mode, parse_range(args.travel) * 1e-3
+        mode = args.mode or "parallel"
+        values = parse_range(args.travel or _DEFAULT_TRAVEL) * 1e-3
     t0 = time.perf_counter()
     bar = ProgressBar(f"{model.spec.name} {mode}", enabled=not args.quiet and len(values) > 2000)
     result = RunKinematicSweep(model, values, mode, progress=bar,
                                poses=args.html is not None)
     elapsed = time.perf_counter() - t0
-    with _all_or_nothing() as written:
-        _write_kinematics_outputs(args, model, mode, result, written)
+    with staged_outputs(args.csv, args.plot, args.html) as tmp:
+        _write_kinematics_outputs(args, model, mode, result, tmp)
     rep = result.assembly
     print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
           f"(declared {model.spec.mobility}), max residual {result.max_residual_m:.2e} m, "
@@ -70,35 +76,25 @@ def _check_suffix(path, allowed, option):
         raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
 
 
-@contextlib.contextmanager
-def _all_or_nothing():
-    """Collect output paths; if any later write fails, remove the earlier
-    ones so that a failed command leaves no output behind."""
-    written = []
-    try:
-        yield written
-    except BaseException:
-        for path in written:
-            Path(path).unlink(missing_ok=True)
-        raise
-
-
-def _write_kinematics_outputs(args, model, mode, result, written):
+def _write_kinematics_outputs(args, model, mode, result, tmp):
+    """Write the requested outputs to their staged temporary paths."""
     from .tables import write_columns_csv
     if args.csv:
-        written.append(write_columns_csv(result.columns, args.csv))
+        write_columns_csv(result.columns, tmp[args.csv])
     if args.plot:
         from .plotting import plot_axle_figure, plot_kc_panels
         title = f"{model.spec.name} ({mode})"
-        plot = plot_axle_figure if model.spec.template == "rigid_axle" else plot_kc_panels
-        written.append(plot(result.columns, args.plot, title=title))
+        if model.spec.template == "rigid_axle":
+            plot_axle_figure(result.columns, tmp[args.plot], title=title,
+                             x="roll_deg" if mode in ("roll", "opposite") else "left_travel_mm")
+        else:
+            plot_kc_panels(result.columns, tmp[args.plot], title=title)
     if args.html:
         from .animation import WriteSweepAnimationHtml
         ground = {n: p for n, p in model.body_points["ground"].items()}
         points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
-        written.append(WriteSweepAnimationHtml(points, result.body_poses, args.html,
-                                               ground_points=ground,
-                                               title=f"{model.spec.name} {mode} sweep"))
+        WriteSweepAnimationHtml(points, result.body_poses, tmp[args.html], ground_points=ground,
+                                title=f"{model.spec.name} {mode} sweep")
 
 
 def _cmd_describe(args):
@@ -123,8 +119,9 @@ def _cmd_motion(args):
     from .tables import write_columns_csv
 
     model = MakeSuspensionModel(args.model)
-    if args.duration <= 0 or args.dt <= 0:
-        raise ValueError("--duration and --dt must be positive")
+    if not (np.isfinite([args.duration, args.dt, args.amplitude, args.omega]).all()
+            and args.duration > 0 and args.dt > 0):
+        raise ValueError("--duration and --dt must be positive and every number finite")
     t = np.arange(0.0, args.duration + 1e-12, args.dt)
     z, zd, zdd = sinusoidal_travel(t, args.amplitude * 1e-3, args.omega)
     res = RunMotionAnalysis(model, t, z, zd, zdd, mode=args.mode)
@@ -140,7 +137,8 @@ def _cmd_motion(args):
     for j, ax in enumerate("xyz"):
         cols[f"alpha_{ax}_radps2"] = res.alpha_radps2[:, j]
     if args.csv:
-        write_columns_csv(cols, args.csv)
+        with staged_outputs(args.csv) as tmp:
+            write_columns_csv(cols, tmp[args.csv])
     print(f"{model.spec.name}: {len(t)} samples, max residual {res.max_residual_m:.2e} m, "
           f"peak |omega| {np.abs(res.omega_radps).max():.4g} rad/s, "
           f"peak |alpha| {np.abs(res.alpha_radps2).max():.4g} rad/s^2")
@@ -153,10 +151,12 @@ def _parser():
     sub = p.add_subparsers(dest="command", required=True)
     k = sub.add_parser("kinematics", help="kinematic sweep with K&C metrics")
     k.add_argument("model", help="shipped model name or path to a hardpoint YAML file")
-    k.add_argument("--travel", default="-80:80:1", help="wheel travel start:stop:step [mm]")
+    k.add_argument("--travel", default=None,
+                   help=f"wheel travel start:stop:step [mm] (default {_DEFAULT_TRAVEL})")
     k.add_argument("--roll", default=None,
                    help="axle only: roll start:stop:step [deg] at constant heave")
-    k.add_argument("--mode", default="parallel", choices=["parallel", "opposite", "single"])
+    k.add_argument("--mode", default=None, choices=["parallel", "opposite", "single"],
+                   help="axle: how the two wheels follow the travel (default parallel)")
     k.add_argument("--csv", help="write the K&C table here")
     k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
     k.add_argument("--html", help="write a standalone Meshcat animation here")
@@ -213,7 +213,8 @@ def main(argv=None):
     except (SuspensionDataError, AssemblyError, SimulationDivergedError, ValueError,
             RuntimeError, OSError, KeyError) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-        print(f"drake-susp: error: {msg}", file=sys.stderr)
+        # One line: Drake's own messages can span several.
+        print(f"drake-susp: error: {' '.join(str(msg).split())}", file=sys.stderr)
         return 2
 
 

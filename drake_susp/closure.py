@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
-__all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure"]
+__all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure", "axes_rate"]
 
 _EYE = np.eye(3)
 _KV = JacobianWrtVariable.kV
@@ -73,20 +73,22 @@ class PointKinematics:
         self.world = plant.world_frame()
         self.sets = {}
         self._offsets = None
+        self._version = 0
 
     def points(self, body_name):
         if body_name not in self.sets:
             self.sets[body_name] = PointSet(self.plant, body_name, self._invalidate)
-            self._offsets = None
+            self._invalidate()
         return self.sets[body_name]
 
     def _invalidate(self):
         self._offsets = None
+        self._version += 1
 
     @property
     def layout(self):
         """Changes whenever a point is added (invalidates cached indices)."""
-        return tuple(len(s.names) for s in self.sets.values())
+        return self._version
 
     def _layout(self):
         offsets, k = {}, 0
@@ -119,30 +121,15 @@ class PointKinematics:
                     ctx, _KV, frame, p, W, W)
             self.J = J
 
-    def position(self, body, point):
-        return self.P[:, self.gid(body, point)]
-
-    def jacobian(self, body, point):
-        i = self.gid(body, point)
-        return self.J[3 * i:3 * i + 3]
-
-    def rotation(self, body):
-        i = self.gid(body, "_origin")
-        return self.P[:, i + 1:i + 4] - self.P[:, [i]]
-
-    def angular_jacobian(self, body):
-        """J_w (3 x nv): angular velocity of ``body`` in world per unit v."""
-        i = self.gid(body, "_origin")
-        R = self.rotation(body)
-        J0 = self.J[3 * i:3 * i + 3]
-        Jw = np.zeros_like(J0)
-        for k in range(3):
-            Jw += _skew(R[:, k]) @ (self.J[3 * (i + k + 1):3 * (i + k + 2)] - J0)
-        return 0.5 * Jw
 
 
-def _skew(r):
-    return np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
+def axes_rate(R, d):
+    """Rigid-body rate from the rates of a body's origin and unit-axis
+    points: w = 1/2 sum_k r_k x (d_k - d_0), with r_k the columns of R.
+    ``R`` (..., 3, 3); ``d`` a list of four (..., 3) arrays (origin, x, y,
+    z points).  With velocities it gives the angular velocity; with
+    accelerations minus the centripetal terms, the angular acceleration."""
+    return 0.5 * sum(np.cross(R[..., :, k], d[k + 1] - d[0]) for k in range(3))
 
 
 class LoopClosure:
@@ -162,8 +149,8 @@ class LoopClosure:
         self.nv = plant.num_velocities()
         self._pairs = []
         for b in self.balls:
-            a = self.kin.points(b.body_A).add(f"{b.name}_P", b.p_AP)
-            q = self.kin.points(b.body_B).add(f"{b.name}_Q", b.p_BQ)
+            self.kin.points(b.body_A).add(f"{b.name}_P", b.p_AP)
+            self.kin.points(b.body_B).add(f"{b.name}_Q", b.p_BQ)
             self._pairs.append((b.body_A, f"{b.name}_P", b.body_B, f"{b.name}_Q"))
         for d in self.drivers:
             if d.kind in ("point_z", "roll"):
@@ -176,9 +163,6 @@ class LoopClosure:
             [d.name for d in self.drivers]
 
     # -- configuration ---------------------------------------------------
-    def positions(self):
-        return self.plant.GetPositions(self.context)
-
     def step(self, q, dv):
         """q + N(q) dv (the exact map for rpy joints to first order)."""
         self.plant.SetPositions(self.context, q)
@@ -247,11 +231,3 @@ class LoopClosure:
         for k, b in enumerate(self.balls):
             out[b.link] = max(out.get(b.link, 0.0), float(np.linalg.norm(r[3 * k:3 * k + 3])))
         return out
-
-
-def _roll_rate_row(R):
-    """Row mapping world angular velocity to d(phi_X)/dt for R = Rz Ry Rx."""
-    pitch = np.arcsin(np.clip(-R[2, 0], -1, 1))
-    yaw = np.arctan2(R[1, 0], R[0, 0])
-    cy, sy, cp = np.cos(yaw), np.sin(yaw), np.cos(pitch)
-    return np.array([cy / cp, sy / cp, 0.0])

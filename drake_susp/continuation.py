@@ -16,7 +16,7 @@ from .position import LeastSquaresPose, SolveOptions, SolvePose
 
 __all__ = ["PosePoint", "March"]
 
-#: Largest parameter step taken without subdivision, in parameter units.
+#: How many times a failing step is halved before the failure is explained.
 _MAX_HALVINGS = 8
 
 
@@ -47,11 +47,16 @@ def March(closure, q0, params, targets_of, dtargets, options=SolveOptions(),
     the PosePoint in the output.  Returns a list in the order of
     ``params``."""
     params = np.asarray(params, float)
+    if not np.all(np.isfinite(params)):
+        raise ValueError("sweep values must be finite numbers")
     order = np.argsort(params)
     pos = [i for i in order if params[i] >= 0]
     neg = [i for i in order[::-1] if params[i] < 0]
     out = [None] * len(params)
-    start = _converge(closure, q0, 0.0, targets_of, dtargets, options, describe)
+    q, r, J, it = SolvePose(closure, q0, targets_of(0.0), options)
+    start = _point(closure, 0.0, q, r, J, it, dtargets)
+    if start.rcond < options.singular_rcond:
+        _explain_failure(closure, start, 0.0, targets_of, describe)
     done = 0
     for branch in (pos, neg):
         prev, point = None, start
@@ -66,11 +71,6 @@ def March(closure, q0, params, targets_of, dtargets, options=SolveOptions(),
             if progress is not None:
                 progress(done, len(params))
     return out
-
-
-def _converge(closure, q, p, targets_of, dtargets, options, describe):
-    q, r, J, it = SolvePose(closure, q, targets_of(p), options)
-    return _point(closure, p, q, r, J, it, dtargets)
 
 
 def _point(closure, p, q, r, J, it, dtargets):

@@ -3,7 +3,19 @@ hardpoints in the file's units and axes and in ISO SI, links, parameters."""
 
 import numpy as np
 
+from .geometry import rs_arm_frame
+
 __all__ = ["describe_model"]
+
+
+def _link_length(spec, link):
+    """SS: rod length; RS: arm radius (apex to hinge line); SC: top mount to
+    the lower strut point, at the design pose [m]."""
+    P = [spec.point(n) for n in link.chassis]
+    G = [spec.point(n) for n in link.guided]
+    if link.type == "RS":
+        return rs_arm_frame(P[0], P[1], G[0])[1]
+    return float(np.linalg.norm(G[0] - P[0]))
 
 
 def describe_model(model):
@@ -22,8 +34,7 @@ def describe_model(model):
     out["links"] = [{"name": l.name, "type": l.type, "chassis": list(l.chassis),
                      "guided": list(l.guided), "mass_kg": l.mass, "com_m": l.com.tolist(),
                      "inertia_kgm2": l.inertia.tolist(), "steer": l.steer,
-                     "length_m": float(np.linalg.norm(spec.point(l.guided[0])
-                                                      - spec.point(l.chassis[0])))}
+                     "length_m": _link_length(spec, l)}
                     for l in spec.links]
     g = spec.guided
     out["guided_body"] = {

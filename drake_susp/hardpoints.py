@@ -12,6 +12,7 @@ import numpy as np
 import yaml
 
 from .errors import SuspensionDataError
+from .geometry import frame_with_z, rotation_between, rs_arm_frame
 from .spec import (FORCE_TYPES, LINK_TYPES, ForceElement, GuidedBody, Link,
                    MassElement, SuspensionSpec, Wheel)
 from .units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix
@@ -33,6 +34,11 @@ _FORCE_KEYS = {"name", "type", "chassis", "body", "point", "link", "stiffness",
                "free_length", "damping"}
 _INERTIA_KEYS = {"frame", "moments", "tensor", "reference_direction", "units"}
 _TEMPLATES = {"independent": 1, "rigid_axle": 2}
+_LINE = {"chassis", "body", "point"}
+_FORCE_FIELDS = {"spring": _LINE | {"stiffness", "free_length"},
+                 "damper": _LINE | {"damping"},
+                 "spring_damper": _LINE | {"stiffness", "free_length", "damping"},
+                 "torsional_spring": {"link", "stiffness"}}
 _GUIDED_COUNT = {"SS": 1, "RS": 1, "SC": 2}
 _CHASSIS_COUNT = {"SS": 1, "RS": 2, "SC": 1}
 #: Minimum link length [m]; shorter links are rejected as degenerate.
@@ -95,8 +101,11 @@ def _apply_extends(raw, path):
     if unknown:
         raise SuspensionDataError(path, sorted(unknown)[0],
                                   "unknown key in a variant file (extends)")
-    base_path = resolve_model_path(raw["extends"]) if not (path.parent / str(raw["extends"])).is_file() \
-        else path.parent / str(raw["extends"])
+    base = raw["extends"]
+    if not isinstance(base, str) or not base:
+        raise SuspensionDataError(path, "extends", f"expected a model name or file, got {base!r}")
+    local = path.parent / base
+    base_path = local if local.is_file() else resolve_model_path(base)
     base = _read_yaml(base_path)
     merged = dict(base)
     for key in ("name", "description", "source"):
@@ -116,7 +125,7 @@ def _apply_extends(raw, path):
         d_base = base_parser.T.T @ d_iso / base_parser.scale   # T is a signed permutation
         points[name] = list(np.asarray(points[name], float) + d_base)
     merged["hardpoints"] = points
-    merged["_variant_of"] = str(raw["extends"])
+    merged["_variant_of"] = str(base_path)
     return merged
 
 
@@ -166,6 +175,12 @@ class _Parser:
             self.fail(f"{where}.{key}" if where else key, "missing")
         return mapping[key]
 
+    def text(self, value, where):
+        """A string field (names, types, sides)."""
+        if not isinstance(value, str) or not value:
+            self.fail(where, f"expected a name (text), got {value!r}")
+        return value
+
     def number(self, value, where, positive=False, nonnegative=False):
         if isinstance(value, bool) or not isinstance(value, (int, float)) \
                 or not np.isfinite(value):
@@ -199,8 +214,9 @@ class _Parser:
             self.fail(where, f"unknown hardpoint '{value}'")
         return value
 
-    def inertia(self, value, where, direction=None):
-        """Inertia about the COM in ISO axes [kg*m^2]."""
+    def inertia(self, value, where, rod_frame=None):
+        """Inertia about the COM in ISO axes [kg*m^2].  ``rod_frame``: the
+        link's frame (z along the rod or arm) for the link-frame forms."""
         if isinstance(value, list):
             t = self.vector(value, where, 6) * self.inertia_scale
             return self.T @ _tensor(t) @ self.T.T
@@ -212,22 +228,21 @@ class _Parser:
             if units not in INERTIA_UNITS:
                 self.fail(f"{where}.units", f"'{units}' is not one of {sorted(INERTIA_UNITS)}")
             scale = INERTIA_UNITS[units]
-        if direction is None:
+        if rod_frame is None:
             self.fail(f"{where}.frame", f"frame '{frame}' is only valid on a link")
         if frame == "rod":
             m = self.vector(self.require(value, "moments", where), f"{where}.moments") * scale
-            R = _frame_with_z(direction)
-            return R @ np.diag(m) @ R.T
+            return rod_frame @ np.diag(m) @ rod_frame.T
         if frame == "reference_direction":
             t = self.vector(self.require(value, "tensor", where), f"{where}.tensor", 6) * scale
             ref = self.to_iso(self.vector(self.require(value, "reference_direction", where),
                                           f"{where}.reference_direction"))
             I_ref = self.T @ _tensor(t) @ self.T.T
-            R = _rotation_between(ref, direction)
+            R = rotation_between(ref, rod_frame[:, 2])
             return R @ I_ref @ R.T
         self.fail(f"{where}.frame", f"'{frame}' is not one of ['rod', 'reference_direction']")
 
-    def check_inertia(self, I, mass, where):
+    def check_inertia(self, I, where):
         ev = np.linalg.eigvalsh(I)
         if ev.min() < 0 or ev.sum() - 2 * ev.max() < -1e-9 * max(ev.sum(), 1e-12):
             self.fail(where, f"not a physical inertia (principal moments {ev})")
@@ -237,11 +252,14 @@ class _Parser:
         raw = self.raw
         allowed = _TOP_KEYS | ({"_variant_of"} if "_variant_of" in raw else set())
         self.check_keys(raw, allowed, "")
-        name = self.require(raw, "name", "")
-        template = self.require(raw, "template", "")
+        name = self.text(self.require(raw, "name", ""), "name")
+        template = self.text(self.require(raw, "template", ""), "template")
         if template not in _TEMPLATES:
             self.fail("template", f"'{template}' is not one of {sorted(_TEMPLATES)}")
-        mobility = int(self.number(self.require(raw, "mobility", ""), "mobility", positive=True))
+        mobility = self.number(self.require(raw, "mobility", ""), "mobility", positive=True)
+        if mobility != int(mobility):
+            self.fail("mobility", f"expected a whole number, got {mobility}")
+        mobility = int(mobility)
         if mobility != _TEMPLATES[template]:
             self.fail("mobility", f"{mobility} contradicts template '{template}' "
                       f"(expects {_TEMPLATES[template]})")
@@ -259,6 +277,8 @@ class _Parser:
             self.check_keys(steering, {"rack_direction"}, "steering")
             rack = self.T @ self.vector(self.require(steering, "rack_direction", "steering"),
                                         "steering.rack_direction")
+            if np.linalg.norm(rack) < 1e-12:
+                self.fail("steering.rack_direction", "zero vector")
             rack = rack / np.linalg.norm(rack)
         if any(l.steer for l in links) and rack is None:
             self.fail("steering.rack_direction", "missing although a link has steer: true")
@@ -284,7 +304,7 @@ class _Parser:
         for i, w in enumerate(raw_wheels):
             ww = f"{where}.wheels[{i}]"
             self.check_keys(w, _WHEEL_KEYS, ww)
-            side = self.require(w, "side", ww)
+            side = self.text(self.require(w, "side", ww), f"{ww}.side")
             if side not in ("left", "right"):
                 self.fail(f"{ww}.side", f"'{side}' is not 'left' or 'right'")
             sigma = 1.0 if side == "left" else -1.0
@@ -305,7 +325,7 @@ class _Parser:
             mass = self.number(self.require(m, "mass", mw), f"{mw}.mass", positive=True)
             com = self.point_ref(self.require(m, "com", mw), f"{mw}.com")
             I = self.inertia(self.require(m, "inertia", mw), f"{mw}.inertia")
-            self.check_inertia(I, mass, f"{mw}.inertia")
+            self.check_inertia(I, f"{mw}.inertia")
             masses.append(MassElement(str(m.get("name", f"mass{i}")), mass, com, I))
         if not masses:
             self.fail(f"{where}.mass_elements", "empty")
@@ -321,7 +341,8 @@ class _Parser:
         if tap is not None:
             tap = self.point_name(tap, f"{where}.track_alteration_point")
         origin = self.point_ref(self.require(g, "origin", where), f"{where}.origin")
-        return GuidedBody(str(self.require(g, "name", where)), origin, tuple(wheels),
+        return GuidedBody(self.text(self.require(g, "name", where), f"{where}.name"), origin,
+                          tuple(wheels),
                           tuple(masses), kingpin, tap)
 
     def links(self, raw_links, guided):
@@ -331,12 +352,12 @@ class _Parser:
         for i, l in enumerate(raw_links):
             where = f"links[{i}]"
             self.check_keys(l, _LINK_KEYS, where)
-            name = str(self.require(l, "name", where))
+            name = self.text(self.require(l, "name", where), f"{where}.name")
             where = f"links[{i}] '{name}'"
             if name in names:
                 self.fail(f"{where}.name", "duplicate body name")
             names.add(name)
-            kind = self.require(l, "type", where)
+            kind = self.text(self.require(l, "type", where), f"{where}.type")
             if kind not in LINK_TYPES:
                 self.fail(f"{where}.type", f"'{kind}' is not one of {list(LINK_TYPES)}")
             chassis = self._names(self.require(l, "chassis", where), f"{where}.chassis",
@@ -346,20 +367,20 @@ class _Parser:
             P = [self.points[n] for n in chassis]
             G = [self.points[n] for n in guided_pts]
             if kind == "RS":
-                axis = P[1] - P[0]
-                if np.linalg.norm(axis) < _MIN_LINK_LENGTH:
+                if np.linalg.norm(P[1] - P[0]) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.chassis", "the two axis points coincide (zero-length axis)")
-                u = axis / np.linalg.norm(axis)
-                arm = G[0] - P[0] - u * (G[0] - P[0]) @ u
-                length = np.linalg.norm(arm)
-                direction = arm / length if length > 0 else u
+                R_arm, length = rs_arm_frame(P[0], P[1], G[0])
+                if length < _MIN_LINK_LENGTH:
+                    self.fail(f"{where}.guided", f"apex {guided_pts[0]} lies on the hinge line "
+                              f"{chassis[0]}-{chassis[1]} (zero arm length)")
+                rod_frame = R_arm
                 default_com = (P[0] + P[1] + G[0]) / 3
             elif kind == "SC":
                 axis = G[1] - G[0]
                 if np.linalg.norm(axis) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.guided", "the two strut-axis points coincide")
                 length = np.linalg.norm(P[0] - G[0])
-                direction = (P[0] - G[0]) / max(length, 1e-300)
+                rod_frame = frame_with_z(P[0] - G[0]) if length > 0 else None
                 default_com = (P[0] + G[1]) / 2
                 u = axis / np.linalg.norm(axis)
                 off = P[0] - G[0] - u * ((P[0] - G[0]) @ u)
@@ -372,15 +393,15 @@ class _Parser:
                     self.fail(f"{where}.type", "the template takes one SC strut")
             else:
                 length = np.linalg.norm(G[0] - P[0])
-                direction = (G[0] - P[0]) / max(length, 1e-300)
+                rod_frame = frame_with_z(G[0] - P[0]) if length > 0 else None
                 default_com = (P[0] + G[0]) / 2
             if length < _MIN_LINK_LENGTH:
                 self.fail(f"{where}", f"zero length ({length:.3g} m) between "
                           f"{chassis[0]} and {guided_pts[0]}")
             mass = self.number(self.require(l, "mass", where), f"{where}.mass", positive=True)
             com = self.point_ref(l["com"], f"{where}.com") if "com" in l else default_com
-            I = self.inertia(self.require(l, "inertia", where), f"{where}.inertia", direction)
-            self.check_inertia(I, mass, f"{where}.inertia")
+            I = self.inertia(self.require(l, "inertia", where), f"{where}.inertia", rod_frame)
+            self.check_inertia(I, f"{where}.inertia")
             steer = l.get("steer", False)
             if not isinstance(steer, bool):
                 self.fail(f"{where}.steer", "expected true or false")
@@ -406,13 +427,17 @@ class _Parser:
         for i, f in enumerate(raw_forces):
             where = f"force_elements[{i}]"
             self.check_keys(f, _FORCE_KEYS, where)
-            name = str(self.require(f, "name", where))
+            name = self.text(self.require(f, "name", where), f"{where}.name")
             where = f"force_elements[{i}] '{name}'"
-            kind = self.require(f, "type", where)
+            kind = self.text(self.require(f, "type", where), f"{where}.type")
             if kind not in FORCE_TYPES:
                 self.fail(f"{where}.type", f"'{kind}' is not one of {list(FORCE_TYPES)}")
+            extra = set(f) - {"name", "type"} - _FORCE_FIELDS[kind]
+            if extra:
+                self.fail(f"{where}.{sorted(extra)[0]}", f"not used by a '{kind}' element; "
+                          f"expected {sorted(_FORCE_FIELDS[kind])}")
             if kind == "torsional_spring":
-                link = self.require(f, "link", where)
+                link = self.text(self.require(f, "link", where), f"{where}.link")
                 match = [l for l in links if l.name == link]
                 if not match or match[0].type != "SC":
                     self.fail(f"{where}.link", f"'{link}' is not an SC link")
@@ -421,7 +446,7 @@ class _Parser:
                 out.append(ForceElement(name, kind, link=link, stiffness=k))
                 continue
             chassis = self.point_name(self.require(f, "chassis", where), f"{where}.chassis")
-            body = self.require(f, "body", where)
+            body = self.text(self.require(f, "body", where), f"{where}.body")
             if body not in bodies:
                 self.fail(f"{where}.body", f"unknown body '{body}'; bodies: {sorted(bodies)}")
             point = self.point_name(self.require(f, "point", where), f"{where}.point")
@@ -434,10 +459,6 @@ class _Parser:
             if kind in ("damper", "spring_damper"):
                 c = self.number(self.require(f, "damping", where), f"{where}.damping",
                                 nonnegative=True) / self.scale
-            extra = set(f) - {"name", "type", "chassis", "body", "point"} - \
-                ({"stiffness", "free_length"} if k or L0 else set()) - ({"damping"} if c else set())
-            if extra:
-                self.fail(f"{where}.{sorted(extra)[0]}", f"not used by a '{kind}' element")
             if np.linalg.norm(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
                 self.fail(where, "zero length between its end points")
             out.append(ForceElement(name, kind, chassis, body, point, None, k, L0, c))
@@ -448,27 +469,3 @@ def _tensor(t):
     """[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] -> symmetric 3x3."""
     xx, yy, zz, xy, xz, yz = t
     return np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-
-
-def _frame_with_z(z):
-    """A rotation matrix whose third column is the unit vector ``z``."""
-    z = z / np.linalg.norm(z)
-    helper = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
-
-
-def _rotation_between(a, b):
-    """The smallest rotation taking direction ``a`` onto direction ``b``."""
-    a = a / np.linalg.norm(a)
-    b = b / np.linalg.norm(b)
-    v = np.cross(a, b)
-    c = a @ b
-    if np.linalg.norm(v) < 1e-12:
-        if c > 0:
-            return np.eye(3)
-        R = _frame_with_z(a)
-        return R @ np.diag([1.0, -1.0, -1.0]) @ R.T   # half turn about a normal
-    V = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
-    return np.eye(3) + V + V @ V / (1 + c)

@@ -2,6 +2,8 @@
 analyses measure.  Built from a data file (builder route) or loaded from the
 generated SDFormat file (parser route); both expose the same interface."""
 
+import dataclasses
+
 import numpy as np
 from pydrake.multibody.tree import BodyIndex, JointIndex
 
@@ -42,7 +44,7 @@ class SuspensionModel:
         if spec.steerable:
             rack = plant.GetJointByName("steering_rack_slider")
             self.rack_index, self.rack_q_index = rack.velocity_start(), rack.position_start()
-        self._assembled = None
+        self._assembled = self._assembled_key = None
 
     @property
     def n_locked(self):
@@ -63,7 +65,8 @@ class SuspensionModel:
 
     def Assemble(self, options=SolveOptions()):
         """Assemble the design pose once; returns (q, AssemblyReport)."""
-        if self._assembled is None:
+        key = dataclasses.astuple(options)
+        if self._assembled is None or self._assembled_key != key:
             closure = self.MakeClosure([])
             q, report = AssembleDesign(closure, self.q_design, self.n_locked, options)
             if report.mobility != self.spec.mobility:
@@ -72,7 +75,7 @@ class SuspensionModel:
                     f"{report.mobility} degree(s) of freedom (constraint rank "
                     f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
                     f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
-            self._assembled = q, report
+            self._assembled, self._assembled_key = (q, report), key
         return self._assembled
 
     def describe(self):

@@ -15,9 +15,10 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from .linalg import lu_solve
+from .closure import axes_rate
 from .continuation import March
 from .position import SolveOptions
-from .sweep import _drivers, _omega
+from .travel import MakeTravelProblem
 
 __all__ = ["MotionResult", "RunMotionAnalysis", "sinusoidal_travel"]
 
@@ -69,9 +70,11 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     if mode == "roll":
         raise ValueError("motion analysis takes wheel travel; use mode parallel, "
                          "opposite or single")
-    q0, _ = model.Assemble(options)
-    drivers, gains = _drivers(model, mode)
-    closure = model.MakeClosure(drivers)
+    t, z, zd, zdd = (np.asarray(a, float) for a in (t, z, zd, zdd))
+    if not all(np.all(np.isfinite(a)) for a in (t, z, zd, zdd)):
+        raise ValueError("the travel history contains non-finite values")
+    tp = MakeTravelProblem(model, mode, options)
+    closure, drivers, gains = tp.closure, tp.drivers, tp.gains
     kin = closure.kin
     labels = []
     for body, pts in model.body_points.items():
@@ -80,14 +83,8 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         for name, p_B in pts.items():
             kin.points(body).add(name, p_B)
             labels.append((body, name))
-    closure.set_positions(q0)
-    r0, _ = closure.evaluate()
     nc, nd = closure.n_constraints, len(drivers)
-    base = r0[nc:nc + nd].copy()
-    locks = r0[nc + nd:]
-    dtargets = np.concatenate([np.zeros(nc), gains, np.zeros(model.n_locked)])
-    samples = March(closure, q0, np.asarray(z, float),
-                    lambda p: np.concatenate([base + gains * p, locks]), dtargets, options,
+    samples = March(closure, tp.q0, z, tp.targets_of, tp.dtargets, options, tp.describe,
                     capture=lambda pt: pt)
     plant, ctx = model.plant, model.context
     world = plant.world_frame()
@@ -120,12 +117,12 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         A = (kin.J @ vdot).reshape(-1, 3) + bias.T
         out["p"][n], out["v"][n], out["a"][n] = P[:, cols].T, V[cols], A[cols]
         R = P[:, axes[1:]] - P[:, [axes[0]]]
-        w = _omega(R[None], [V[[i]] for i in axes])[0]
+        w = axes_rate(R, [V[i] for i in axes])
         omega[n] = w
-        alpha[n] = 0.5 * sum(np.cross(R[:, k], A[axes[k + 1]] - A[axes[0]]
-                                      - np.cross(w, np.cross(w, R[:, k]))) for k in range(3))
+        centripetal = [np.zeros(3)] + [np.cross(w, np.cross(w, R[:, k])) for k in range(3)]
+        alpha[n] = axes_rate(R, [A[i] - c for i, c in zip(axes, centripetal)])
         qs[n], vs[n], vds[n] = s.q, v, vdot
         residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
-    return MotionResult(np.asarray(t, float), np.asarray(z, float), np.asarray(zd, float),
-                        np.asarray(zdd, float), [f"{b}/{n}" for b, n in labels], out["p"],
+    plant.SetVelocities(ctx, np.zeros(plant.num_velocities()))    # leave the context at rest
+    return MotionResult(t, z, zd, zdd, [f"{b}/{n}" for b, n in labels], out["p"],
                         out["v"], out["a"], omega, alpha, qs, vs, vds, residual)

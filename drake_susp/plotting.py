@@ -182,10 +182,12 @@ def _roll_steer_note(columns):
     return text
 
 
-def plot_axle_figure(columns, path, title=None):
+def plot_axle_figure(columns, path, title=None, x="roll_deg"):
     """Write Alexandru's Figure 3 for a rigid-axle roll sweep.
 
-    Four panels against roll phi_X [deg] (``roll_deg``, horizontal axis):
+    Four panels against roll phi_X [deg] (``roll_deg``, horizontal axis;
+    ``x`` picks another column, e.g. ``left_travel_mm`` for parallel or
+    single wheel travel, where the roll stays zero):
     pivot displacements dX_P, dY_P [mm] and axle rotations phi_Y (twist),
     phi_Z (pivot / steer) [deg]; the roll-steer coefficient
     (``roll_steer_coeff``, [-]) is noted under the panels when present.
@@ -201,6 +203,6 @@ def plot_axle_figure(columns, path, title=None):
     Raises:
         ValueError: ``roll_deg`` missing / all-NaN or no panel column present.
     """
-    return _save_panel_figure(columns, AXLE_PANELS, "roll_deg", path,
+    return _save_panel_figure(columns, AXLE_PANELS, x, path,
                               title=title, ncols=2, x_vertical=False,
                               note=_roll_steer_note(columns))

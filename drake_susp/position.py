@@ -65,7 +65,7 @@ def AssembleDesign(closure, q0, n_locked, options=SolveOptions()):
     if design > options.design_tolerance:
         worst = max(link_res, key=link_res.get)
         raise AssemblyError(f"design geometry cannot assemble: link '{worst}' misses its "
-                            f"guided-body point by {link_res[worst] * 1e3:.3f} mm at the "
+                            f"guided-body point by {link_res[worst] * 1e3:.4g} mm at the "
                             f"design pose (tolerance {options.design_tolerance * 1e3:g} mm)",
                             link=worst, travel=0.0, residual=link_res[worst])
     q = q0.copy()
@@ -119,7 +119,6 @@ def SolvePose(closure, q_guess, targets, options=SolveOptions(), lu=None):
                                              residual=err) from None
         q = closure.step(q, dv)
         closure.set_positions(q)
-    raise AssemblyError("Newton did not converge", residual=err)
 
 
 def LeastSquaresPose(closure, q_guess, targets, iterations=200, driver_weight=1e3):

@@ -119,7 +119,7 @@ def _chrono_derived(spec):
     licence."""
     names = [spec.source_file]
     if spec.extra.get("variant_of"):
-        names.append(str(resolve_model_path(spec.extra["variant_of"])))
+        names.append(spec.extra["variant_of"])
     return any(_CHRONO_MARK in Path(n).read_text() for n in names)
 
 
@@ -130,7 +130,7 @@ def MakeSdfString(topology, spec):
     for the mapping.  Returns the file text (ends with a newline)."""
     out = ['<?xml version="1.0"?>', "<!--"]
     base = spec.extra.get("variant_of")
-    extends = f" (extends {base}.yaml)" if base else ""
+    extends = f" (extends {Path(base).name})" if base else ""
     out.append(f"  {spec.name}.sdf: GENERATED from {_data_file_label(spec)}{extends} by "
                "drake_susp.sdf_export.")
     out.append("  Do not edit; regenerate with `python -m drake_susp.sdf_export`.")

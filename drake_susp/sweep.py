@@ -15,13 +15,14 @@ import numpy as np
 
 from .linalg import lu_solve
 from . import metrics as km
-from .closure import Driver
+from .closure import axes_rate
 from .continuation import March
 from .position import SolveOptions
+from .travel import TRAVEL_MODES, MakeTravelProblem
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
-SWEEP_MODES = ("parallel", "opposite", "single", "roll")
+SWEEP_MODES = TRAVEL_MODES
 _DEG = 180.0 / np.pi
 
 
@@ -53,69 +54,28 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     ``values``: wheel travel [m] (modes parallel/opposite/single) or roll
     phi_X [rad] (mode 'roll', axle only, heave held at the design value).
     Returns a :class:`KinematicSweepResult`."""
-    if mode not in SWEEP_MODES:
-        raise ValueError(f"mode '{mode}' is not one of {SWEEP_MODES}")
     spec = model.spec
     axle = spec.template == "rigid_axle"
-    if mode == "roll" and not axle:
-        raise ValueError("mode 'roll' applies to a rigid axle only")
-    if axle is False and mode != "parallel" and mode != "single":
-        raise ValueError(f"mode '{mode}' needs two wheels on one guided body; "
-                         f"'{spec.name}' is an independent corner (use parallel)")
-    q0, report = model.Assemble(options)
-    g = model.guided
-    wheels = spec.guided.wheels
-    drivers, gains = _drivers(model, mode)
-    closure = model.MakeClosure(drivers)
+    tp = MakeTravelProblem(model, mode, options)
+    closure = tp.closure
     probe = _Probe(model, closure)
-    closure.set_positions(q0)
-    r0, _ = closure.evaluate()
-    base = r0[closure.n_constraints:closure.n_constraints + len(drivers)].copy()
-    n_lock = model.n_locked
-    dtargets = np.concatenate([np.zeros(closure.n_constraints), gains, np.zeros(n_lock)])
-    lock_targets = r0[closure.n_constraints + len(drivers):]
-
-    def targets_of(p):
-        return np.concatenate([base + gains * p, lock_targets])
-
-    unit = "deg" if mode == "roll" else "mm"
     scale = _DEG if mode == "roll" else 1e3
-
-    def describe(p):
-        return f"{'roll' if mode == 'roll' else 'travel'} {p * scale:+.3f} {unit}"
-
     values = np.asarray(values, float)
     # Sample 0 is the design pose: the reference of every displacement.
-    samples = March(closure, q0, np.concatenate([[0.0], values]), targets_of, dtargets,
-                    options, describe, progress, capture=probe.capture)
+    samples = March(closure, tp.q0, np.concatenate([[0.0], values]), tp.targets_of,
+                    tp.dtargets, options, tp.describe, progress, capture=probe.capture)
     raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
     columns = {("roll_deg" if mode == "roll" else "travel_mm"): values * scale}
     named = probe.view(raw)
-    derived = _axle_columns(named, wheels) if axle else _corner_columns(named, spec, model)
+    derived = _axle_columns(named, spec.guided.wheels) if axle else \
+        _corner_columns(named, spec, model)
     columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
     raw = {k: v[1:] for k, v in raw.items()}
     columns["residual_m"] = raw["residual"]
     body_poses = probe.body_poses(raw["q"]) if poses else {}
     return KinematicSweepResult(spec.name, mode, "roll_deg" if mode == "roll" else "travel_mm",
                                 columns, raw["q"], body_poses,
-                                float(np.max(raw["residual"])), report, raw["iterations"])
-
-
-def _drivers(model, mode):
-    g = model.guided
-    wheels = model.spec.guided.wheels
-    if mode == "roll":
-        return [Driver("heave", "point_z", g, "_origin"), Driver("roll", "roll", g)], \
-            np.array([0.0, 1.0])
-    cp = model.carrier_points
-    if len(wheels) == 1:
-        w = wheels[0]
-        return [Driver("travel", "point_z", g, w.center_point, p_B=tuple(cp[w.center_point]))], \
-            np.array([1.0])
-    gains = {"parallel": [1.0, 1.0], "opposite": [1.0, -1.0], "single": [1.0, 0.0]}[mode]
-    by_side = sorted(wheels, key=lambda w: -w.sigma)       # left first
-    return [Driver(f"travel_{w.side}", "point_z", g, w.center_point,
-                   p_B=tuple(cp[w.center_point])) for w in by_side], np.array(gains)
+                                float(np.max(raw["residual"])), tp.report, raw["iterations"])
 
 
 class _Probe:
@@ -133,15 +93,22 @@ class _Probe:
             kin.points(g).add(w.center_point, cp[w.center_point])
         gb = spec.guided
         if gb.kingpin:
-            kin.points(g).add(gb.kingpin[0], cp[gb.kingpin[0]])
+            for name in gb.kingpin:
+                if name in cp:                  # on the guided body (else on the chassis)
+                    kin.points(g).add(name, cp[name])
         if gb.track_alteration_point:
             kin.points(g).add(gb.track_alteration_point, cp[gb.track_alteration_point])
         for name, bA, pA, bB, pB, kind in model.springs:
             kin.points(bB).add(f"{name}_end", pB)
         self.rack_rhs = None
-        if model.rack_index is not None:
+        if model.rack_index is not None and not gb.kingpin:
             self.rack_rhs = np.zeros(closure.n_rows)
             self.rack_rhs[-1] = 1.0
+        # Conventions: the multilink steering axis is the screw axis when the
+        # rack moves with the spring locked (its length row replaces travel).
+        self.locked_spring = next(((name, bB) for name, bA, pA, bB, pB, kind in model.springs
+                                   if kind == "spring"), None)
+        self.travel_row = closure.n_constraints
 
     def capture(self, pt):
         """Raw state at a converged pose: all point positions P (3 x K) and
@@ -150,9 +117,23 @@ class _Probe:
         out = {"q": pt.q.copy(), "P": kin.P.copy(), "V": (kin.J @ pt.tangent).reshape(-1, 3),
                "residual": float(np.max(np.abs(pt.r[:self.closure.n_constraints]))),
                "iterations": pt.iterations, "rcond": pt.rcond}
-        if self.rack_rhs is not None and not self.model.spec.guided.kingpin:
-            out["V_steer"] = (kin.J @ lu_solve(pt.lu, self.rack_rhs)).reshape(-1, 3)
+        if self.rack_rhs is not None:
+            out["V_steer"] = (kin.J @ self._steer_tangent(pt)).reshape(-1, 3)
         return out
+
+    def _steer_tangent(self, pt):
+        """dv per unit rack travel with the spring length (or, without a
+        spring, the wheel travel) held."""
+        if self.locked_spring is None:
+            return lu_solve(pt.lu, self.rack_rhs)
+        kin = self.closure.kin
+        name, body = self.locked_spring
+        i = kin.gid(body, f"{name}_end")
+        pA = next(s[2] for s in self.model.springs if s[0] == name)
+        u = kin.P[:, i] - pA
+        J = pt.J.copy()
+        J[self.travel_row] = (u / np.linalg.norm(u)) @ kin.J[3 * i:3 * i + 3]
+        return np.linalg.solve(J, self.rack_rhs)
 
     def view(self, raw):
         """Named per-sample vectors from the stacked raw arrays."""
@@ -163,20 +144,22 @@ class _Probe:
         i0 = kin.gid(g, "_origin")
         R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
         out = {"R": R, "origin": pos(g, "_origin"),
-               "omega": _omega(R, [vel(g, n) for n in ("_origin", "_ex", "_ey", "_ez")])}
+               "omega": axes_rate(R, [vel(g, n) for n in ("_origin", "_ex", "_ey", "_ez")])}
         spec = self.model.spec
         for w in spec.guided.wheels:
             out[f"W_{w.side}"] = pos(g, w.center_point)
             out[f"vW_{w.side}"] = vel(g, w.center_point)
         gb = spec.guided
         if gb.kingpin:
-            out["L"] = pos(g, gb.kingpin[0])
-            out["vL"] = vel(g, gb.kingpin[0])
+            for key, name in zip("LU", gb.kingpin):
+                if name in self.model.carrier_points:
+                    out[key] = pos(g, name)
+                    out[f"v{key}"] = vel(g, name)
         if gb.track_alteration_point:
             out["track_point"] = pos(g, gb.track_alteration_point)
         if "V_steer" in raw:
             w = spec.guided.wheels[0]
-            out["omega_steer"] = _omega(R, [vel(g, n, "V_steer")
+            out["omega_steer"] = axes_rate(R, [vel(g, n, "V_steer")
                                             for n in ("_origin", "_ex", "_ey", "_ez")])
             out["vW_steer"] = vel(g, w.center_point, "V_steer")
         for name, bA, pA, bB, pB, kind in self.model.springs:
@@ -222,13 +205,12 @@ def _corner_columns(raw, spec, model):
     e = L = de = None
     gb = spec.guided
     if gb.kingpin:
-        U = spec.point(gb.kingpin[1])
-        L = raw["L"]
+        L, U = raw["L"], raw.get("U", spec.point(gb.kingpin[1]))   # U may be on the chassis
         d = U - L
         n = np.linalg.norm(d, axis=1)[:, None]
         e = d / n
-        dL = raw["vL"]
-        de = -(dL - e * np.sum(e * dL, axis=1)[:, None]) / n
+        dd = raw.get("vU", 0.0) - raw["vL"]
+        de = (dd - e * np.sum(e * dd, axis=1)[:, None]) / n
     elif "omega_steer" in raw:
         point, direction, _ = km.screw_axis(raw["omega_steer"], raw["vW_steer"], W)
         e = direction * np.sign(direction[:, 2])[:, None]
@@ -250,9 +232,11 @@ def _corner_columns(raw, spec, model):
     if "track_point" in raw:
         cols["track_alteration_mm"] = sigma * (raw["track_point"][:, 1]
                                                - raw["track_point"][i0, 1]) * 1e3
+    kinds = [s[5] for s in model.springs]
     for name, bA, pA, bB, pB, kind in model.springs:
         cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
-        cols[f"{kind}_motion_ratio"] = raw[f"rate_{name}"]
+        label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
+        cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
@@ -281,19 +265,15 @@ def _axle_columns(raw, wheels):
     cols["phi_Z_deg"] = phi_z * _DEG
     rates = _rpy_rates(phi_x, phi_y, phi_z, raw["omega"])
     with np.errstate(divide="ignore", invalid="ignore"):
-        cols["roll_steer_coeff"] = rates[:, 2] / rates[:, 0]
+        # undefined where the sweep does not roll the axle (parallel travel)
+        cols["roll_steer_coeff"] = np.where(np.abs(rates[:, 0]) > 1e-9 * np.abs(rates).max(),
+                                            rates[:, 2] / rates[:, 0], np.nan)
     for w in sorted(wheels, key=lambda w: -w.sigma):
         a = np.einsum("nij,j->ni", R, w.spin_axis)
         cols[f"camber_{w.side}_deg"] = km.camber(a) * _DEG
         cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
     cols["jacobian_rcond"] = raw["rcond"]
     return cols
-
-
-def _omega(R, v):
-    """Angular velocity (N x 3) from the velocities of a body's origin and
-    unit-axis points: w = 1/2 sum_k r_k x (v_k - v_0)."""
-    return 0.5 * sum(np.cross(R[:, :, k], v[k + 1] - v[0]) for k in range(3))
 
 
 def _rpy_rates(r, p, y, omega):

@@ -25,6 +25,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .geometry import frame_with_z, rs_arm_frame
+
 __all__ = ["BodyDef", "JointDef", "BallDef", "SpringDamperDef", "TopMountSpringDef",
            "Topology", "MakeTopology", "pose", "GROUND", "RACK"]
 
@@ -45,15 +47,6 @@ def pose(R=None, p=None):
     if p is not None:
         X[:3, 3] = p
     return X
-
-
-def _frame_with_z(z, x_hint=None):
-    z = z / np.linalg.norm(z)
-    if x_hint is None:
-        x_hint = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = x_hint - z * (x_hint @ z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
 
 
 @dataclass
@@ -158,7 +151,7 @@ def MakeTopology(spec):
     if spec.steerable:
         bodies.append(BodyDef(RACK, _AUX_MASS, np.zeros(3), _AUX_INERTIA * np.eye(3),
                               np.eye(4)))
-        R = _frame_with_z(spec.rack_direction)
+        R = frame_with_z(spec.rack_direction)
         rack_joint = "steering_rack_slider"
         joints.append(JointDef(rack_joint, "prismatic", GROUND, RACK, pose(R), pose(R),
                                np.array([0, 0, 1.0])))
@@ -175,7 +168,7 @@ def MakeTopology(spec):
         P = [hp[n] for n in link.chassis]
         G = [hp[n] for n in link.guided]
         if link.type == "SS":
-            R = _frame_with_z(G[0] - P[0])
+            R = frame_with_z(G[0] - P[0])
             length = np.linalg.norm(G[0] - P[0])
             X_WB = pose(R, P[0])
             parent = rack_parent if link.steer else GROUND
@@ -187,10 +180,7 @@ def MakeTopology(spec):
             balls.append(BallDef(f"{link.name}_ball", link.name, link.name,
                                  np.array([0, 0, length]), g.name, G[0] - g.origin))
         elif link.type == "RS":
-            u = (P[1] - P[0]) / np.linalg.norm(P[1] - P[0])
-            arm = G[0] - P[0] - u * ((G[0] - P[0]) @ u)
-            R = np.column_stack([u, np.cross(arm / np.linalg.norm(arm), u),
-                                 arm / np.linalg.norm(arm)])
+            R, _ = rs_arm_frame(P[0], P[1], G[0])
             X_WB = pose(R, P[0])
             p_apex = R.T @ (G[0] - P[0])
             bodies.append(_link_body(link, X_WB, {link.chassis[0]: np.zeros(3),
@@ -203,7 +193,7 @@ def MakeTopology(spec):
         else:  # SC
             top, lower, upper = P[0], G[0], G[1]
             z = (upper - lower) / np.linalg.norm(upper - lower)
-            R = _frame_with_z(z)
+            R = frame_with_z(z)
             X_WS = pose(R, top)
             on_axis = lower + z * ((top - lower) @ z)      # top mount projected on the axis
             bodies.append(_link_body(link, X_WS, {link.chassis[0]: np.zeros(3)}))

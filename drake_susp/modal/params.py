@@ -230,7 +230,7 @@ def _merged_raw(path, depth=0):
     params = raw.get("parameters") or {}
     if not isinstance(params, dict):
         raise SuspensionDataError(path, "parameters", "must be a mapping")
-    merged = {"parameters": {}, "sources": {}, "layout": {}}
+    merged = {"parameters": {}, "sources": {}, "layout": {}, "inherited": set()}
     if raw.get("base"):
         if depth > 4:
             raise SuspensionDataError(path, "base", "base files nested too deeply")
@@ -238,6 +238,8 @@ def _merged_raw(path, depth=0):
         if not base_path.is_file():
             raise SuspensionDataError(path, "base", f"base file {raw['base']!r} not found")
         merged = _merged_raw(base_path, depth + 1)
+        merged["inherited"] = set(merged["parameters"])
+    merged["inherited"] -= {str(k) for k in params}
     merged["parameters"].update(params)
     merged["sources"].update(raw.get("sources") or {})
     merged["layout"].update(raw.get("layout") or {})
@@ -257,7 +259,8 @@ def load_vehicle_parameters(name_or_path):
     """
     path = resolve_vehicle_file(name_or_path)
     raw = _merged_raw(path)
-    return vehicle_parameters_from_dict(raw, source=str(path))
+    inherited = raw.pop("inherited")
+    return vehicle_parameters_from_dict(raw, source=str(path), inherited=inherited)
 
 
 def _number(source, key, entry):
@@ -269,6 +272,12 @@ def _number(source, key, entry):
         if "unit" in entry and entry["unit"] != SYMBOLS.get(key, ("",))[0] and key in SYMBOLS:
             raise SuspensionDataError(
                 source, key, f"unit {entry['unit']!r} given, expected {SYMBOLS[key][0]!r} (SI)")
+    if isinstance(value, str):
+        try:                        # PyYAML reads 1.0e6 (no sign after e) as a string
+            value = float(value.strip())
+        except ValueError:
+            raise SuspensionDataError(source, key,
+                                      f"value must be a number, got {value!r}") from None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SuspensionDataError(source, key, f"value must be a number, got {value!r}")
     value = float(value)
@@ -286,8 +295,19 @@ def _check_rule(source, key, value, rule):
         raise SuspensionDataError(source, key, f"must be > 0, got {value:g}")
 
 
-def vehicle_parameters_from_dict(raw, source="<memory>"):
-    """Validate an already-parsed parameter mapping (same layout as a file)."""
+def _used_by(scheme, key):
+    if key in SCHEMES[scheme]:
+        return True
+    return scheme == "kunchev_fig5" and bool(_SEAT_RE.match(key)) and key not in SYMBOLS
+
+
+def vehicle_parameters_from_dict(raw, source="<memory>", inherited=()):
+    """Validate an already-parsed parameter mapping (same layout as a file).
+
+    A key the scheme does not use is an error naming ``source`` and the key,
+    unless it is listed in ``inherited`` (keys that came from a base file):
+    those are dropped silently, so they appear neither in ``values`` nor in
+    the report."""
     scheme = raw.get("scheme")
     if scheme not in SCHEMES:
         raise SuspensionDataError(
@@ -303,6 +323,10 @@ def vehicle_parameters_from_dict(raw, source="<memory>"):
             rule = SEAT_SYMBOLS[m.group(1)][1]
         else:
             raise SuspensionDataError(source, key, "unknown parameter key")
+        if not _used_by(scheme, key):
+            if key in inherited:
+                continue
+            raise SuspensionDataError(source, key, f"not used by scheme {scheme}; remove it")
         value = _number(source, key, entry)
         _check_rule(source, key, value, rule)
         if m and key not in SYMBOLS:

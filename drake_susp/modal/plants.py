@@ -127,6 +127,7 @@ class SpringSpec:
     damping: float                        # [N s/m]
     preloadable: bool = True
     wheel: str = ""                       # FR | FL | RR | RL (tyres)
+    param: str = ""                       # parameter symbol of the stiffness
 
 
 @dataclass
@@ -137,6 +138,7 @@ class JointSpringSpec:
     coordinate: str
     stiffness: float                      # [N/m]
     preloadable: bool = True
+    param: str = ""                       # parameter symbol of the stiffness
 
 
 @dataclass
@@ -208,12 +210,13 @@ def _add_tyre(layout, v, body, p_contact, wheel, lateral=False):
     pw = layout.point(body, p_contact)
     layout.springs.append(SpringSpec(
         f"tyre_{wheel}", "tyre", WORLD, tuple(pw - zline * Z), body, tuple(p_contact),
-        v["cgz"], 0.0, wheel=wheel))
+        v["cgz"], 0.0, wheel=wheel, param="cgz"))
     if lateral:
         side = 1.0 if wheel.endswith("L") else -1.0
         layout.springs.append(SpringSpec(
             f"tyre_lateral_{wheel}", "tyre_lateral", WORLD, tuple(pw + side * v["Lgy"] * Y),
-            body, tuple(p_contact), v["cgy"], 0.0, preloadable=False, wheel=wheel))
+            body, tuple(p_contact), v["cgy"], 0.0, preloadable=False, wheel=wheel,
+            param="cgy"))
 
 
 def _transverse_arm(layout, v, axle, side, index, bushings=False):
@@ -237,12 +240,12 @@ def _transverse_arm(layout, v, axle, side, index, bushings=False):
     h = v[f"hc{sfx}"]
     layout.springs.append(SpringSpec(
         f"spring_{wheel}", "spring", "body", (x, s * (b + lc), -v["H"] + h), name,
-        (0.0, s * lc, 0.0), v[f"cr{sfx}"], v[f"betar{sfx}"]))
+        (0.0, s * lc, 0.0), v[f"cr{sfx}"], v[f"betar{sfx}"], param=f"cr{sfx}"))
     _add_tyre(layout, v, name, (0.0, s * bk, -R), wheel, lateral=bushings)
     if bushings:
         for c in (f"z{index}", f"y{index}"):
             layout.joint_springs.append(JointSpringSpec(
-                f"bushing_{c}", c, v["ct"], preloadable=c.startswith("z")))
+                f"bushing_{c}", c, v["ct"], preloadable=c.startswith("z"), param="ct"))
     return name, (0.0, s * ls, 0.0)
 
 
@@ -258,7 +261,7 @@ def _trailing_arm(layout, v, side, index):
     layout.springs.append(SpringSpec(
         f"spring_{wheel}", "spring", "body",
         (-v["Lb"] - v["Lcb"], s * v["bb"], -v["H"] + v["hcb"]), name,
-        (-v["Lcb"], 0.0, 0.0), v["crb"], v["betarb"]))
+        (-v["Lcb"], 0.0, 0.0), v["crb"], v["betarb"], param="crb"))
     _add_tyre(layout, v, name, (-v["Lkb"], s * v["bkb"], -v["Rkb"]), wheel)
     return name, (-v["Lsb"], 0.0, 0.0)
 
@@ -321,7 +324,7 @@ def _beam_axle(layout, v):
     for s, wheel in ((-1.0, "RR"), (1.0, "RL")):
         layout.springs.append(SpringSpec(
             f"spring_{wheel}", "spring", "body", (-v["Lb"], s * v["Lcb"], -v["H"] + v["hcb"]),
-            "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"]))
+            "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"], param="crb"))
         _add_tyre(layout, v, "beam", (0.0, s * v["bkb"], -v["Rkb"]), wheel)
     _arb(layout, "arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam", (0.0, v["Lsb"], 0.0),
          v["csb"])
@@ -339,7 +342,7 @@ def _power_unit(layout, v):
             layout.springs.append(SpringSpec(
                 f"mount_{k}", "mount", "body",
                 (v["Ld"] + sx * v["ld"], sy * v["bd"], v["Hd"] - v["hde"]), "power_unit",
-                (sx * v["ld"], sy * v["bd"], 0.0), v["cde"], v["betade"]))
+                (sx * v["ld"], sy * v["bd"], 0.0), v["cde"], v["betade"], param="cde"))
 
 
 def _seats(layout, v, seats):
@@ -352,7 +355,7 @@ def _seats(layout, v, seats):
                spec)
         layout.springs.append(SpringSpec(
             f"seat_{i}", "seat", "body", (x, y, seat["Hd"] - v["hds"]), name, (0.0, 0.0, 0.0),
-            seat["cd"], seat["betad"]))
+            seat["cd"], seat["betad"], param=f"cd{i}"))
 
 
 def _quarter_car_layout(v):
@@ -365,10 +368,10 @@ def _quarter_car_layout(v):
     layout.joints.append(JointSpec("z_u", "prismatic", WORLD, "wheel", (0.0, 0.0, -v["L_s"]),
                                    tuple(Z)))
     layout.springs.append(SpringSpec("spring_W", "spring", "body", (0.0, 0.0, 0.0), "wheel",
-                                     (0.0, 0.0, 0.0), v["k_s"], v["c_s"]))
+                                     (0.0, 0.0, 0.0), v["k_s"], v["c_s"], param="k_s"))
     layout.springs.append(SpringSpec("tyre_W", "tyre", WORLD,
                                      (0.0, 0.0, -v["L_s"] - v["L_t"]), "wheel", (0.0, 0.0, 0.0),
-                                     v["k_t"], v["c_t"], wheel="W"))
+                                     v["k_t"], v["c_t"], wheel="W", param="k_t"))
     return layout
 
 
@@ -463,6 +466,10 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
             raise SuspensionDataError(params.path, s.name, "spring end points coincide")
         lengths[s.name] = length
         tension = preloads.get(s.name, 0.0)
+        if tension != 0.0 and not s.stiffness > 0:
+            raise SuspensionDataError(
+                params.path, s.param or s.name,
+                f"{s.name}: a zero-stiffness spring cannot carry a preload of {tension:.4g} N")
         free = length - tension / s.stiffness if s.stiffness > 0 else length
         if free <= 0.0:
             raise SuspensionDataError(
@@ -473,6 +480,10 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
             np.asarray(s.p_b, float), free, s.stiffness, s.damping))
     for js in layout.joint_springs:
         force = preloads.get(js.name, 0.0)
+        if force != 0.0 and not js.stiffness > 0:
+            raise SuspensionDataError(
+                params.path, js.param or js.name,
+                f"{js.name}: a zero-stiffness spring cannot carry a preload of {force:.4g} N")
         nominal = force / js.stiffness if js.stiffness > 0 else 0.0
         plant.AddForceElement(PrismaticSpring(joints[js.coordinate], nominal, js.stiffness))
     if gravity:
