@@ -25,7 +25,9 @@ class Driver:
 
     kind 'point_z': world z [m] of ``point`` on ``body``; 'roll': roll angle
     phi_X [rad] of ``body`` (R = Rz Ry Rx); 'joint': position (index
-    ``q_index`` in q) of the 1-dof joint whose velocity index is ``index``."""
+    ``q_index`` in q) of the 1-dof joint whose velocity index is ``index``;
+    'length': distance [m] from the world point ``anchor`` to ``point`` on
+    ``body`` (a spring held at its length)."""
     name: str
     kind: str
     body: str = None
@@ -33,6 +35,7 @@ class Driver:
     index: int = None
     p_B: tuple = None
     q_index: int = None
+    anchor: tuple = None
 
 
 class PointSet:
@@ -155,7 +158,7 @@ class LoopClosure:
         for d in self.drivers:
             if d.kind in ("point_z", "roll"):
                 self.kin.points(d.body)
-            if d.kind == "point_z" and d.p_B is not None:
+            if d.kind in ("point_z", "length") and d.p_B is not None:
                 self.kin.points(d.body).add(d.point, d.p_B)
         self.n_constraints = 3 * len(self.balls)
         self.n_rows = self.n_constraints + len(self.drivers)
@@ -182,6 +185,8 @@ class LoopClosure:
                       for k, d in enumerate(self.drivers) if d.kind == "roll"]
         self._joint = [(nc + k, d.q_index) for k, d in enumerate(self.drivers)
                        if d.kind == "joint"]
+        self._length = [(nc + k, kin.gid(d.body, d.point), np.asarray(d.anchor, float))
+                        for k, d in enumerate(self.drivers) if d.kind == "length"]
         self._J0 = np.zeros((self.n_rows, self.nv))
         for k, d in enumerate(self.drivers):
             if d.kind == "joint":
@@ -223,6 +228,11 @@ class LoopClosure:
                           - R21 * (KJ[3 * (i + 3) + 2] - KJ[3 * i + 2])) / (R21 ** 2 + R22 ** 2)
         for row, iq in self._joint:
             r[row] = self._q[iq]
+        for row, i, anchor in self._length:
+            u = P[:, i] - anchor
+            r[row] = np.linalg.norm(u)
+            if jacobians:
+                J[row] = (u / r[row]) @ KJ[3 * i:3 * i + 3]
         return r, J
 
     def link_residuals(self, r):

@@ -6,7 +6,7 @@ chassis fixed).  A rigid axle sweeps left/right wheel travel (parallel,
 opposite or single) or prescribed (heave, roll) at the axle centre.
 Every point is a Newton-converged loop closure; its residual is reported.
 Output columns carry their units in their names; angles follow ISO 8855 and
-SAE/ISO signs (see docs/conventions.md).
+SAE/ISO signs (see docs/kinematics.md).
 """
 
 from dataclasses import dataclass, field
@@ -15,7 +15,7 @@ import numpy as np
 
 from .linalg import lu_solve
 from . import metrics as km
-from .closure import axes_rate
+from .closure import Driver, axes_rate
 from .continuation import March
 from .position import SolveOptions
 from .travel import TRAVEL_MODES, MakeTravelProblem
@@ -106,8 +106,7 @@ class _Probe:
             self.rack_rhs[-1] = 1.0
         # Conventions: the multilink steering axis is the screw axis when the
         # rack moves with the spring locked (its length row replaces travel).
-        self.locked_spring = next(((name, bB) for name, bA, pA, bB, pB, kind in model.springs
-                                   if kind == "spring"), None)
+        self.locked_spring = SpringLengthRow(model, kin)
         self.travel_row = closure.n_constraints
 
     def capture(self, pt):
@@ -124,15 +123,10 @@ class _Probe:
     def _steer_tangent(self, pt):
         """dv per unit rack travel with the spring length (or, without a
         spring, the wheel travel) held."""
-        if self.locked_spring is None:
+        if not self.locked_spring:
             return lu_solve(pt.lu, self.rack_rhs)
-        kin = self.closure.kin
-        name, body = self.locked_spring
-        i = kin.gid(body, f"{name}_end")
-        pA = next(s[2] for s in self.model.springs if s[0] == name)
-        u = kin.P[:, i] - pA
         J = pt.J.copy()
-        J[self.travel_row] = (u / np.linalg.norm(u)) @ kin.J[3 * i:3 * i + 3]
+        J[self.travel_row] = self.locked_spring.evaluate_row(self.closure.kin)
         return np.linalg.solve(J, self.rack_rhs)
 
     def view(self, raw):
@@ -182,6 +176,32 @@ class _Probe:
             for n, b in bodies.items():
                 out[n][i] = plant.EvalBodyPoseInWorld(ctx, b).GetAsMatrix4()
         return out
+
+
+class SpringLengthRow:
+    """The Jacobian row of the first spring's length (None-like when the
+    model has no spring: ``bool(row)`` is False)."""
+
+    def __init__(self, model, kin):
+        self.spring = next((s for s in model.springs if s[5] == "spring"), None)
+        if self.spring is not None:
+            name, bA, pA, bB, pB, kind = self.spring
+            kin.points(bB).add(f"{name}_end", pB)
+
+    def __bool__(self):
+        return self.spring is not None
+
+    def driver(self):
+        """A 'length' Driver holding this spring at its current length."""
+        name, bA, pA, bB, pB, kind = self.spring
+        return Driver(f"{name}_length", "length", bB, f"{name}_end", p_B=tuple(pB),
+                      anchor=tuple(pA))
+
+    def evaluate_row(self, kin):
+        name, bA, pA, bB, pB, kind = self.spring
+        i = kin.gid(bB, f"{name}_end")
+        u = kin.P[:, i] - pA
+        return (u / np.linalg.norm(u)) @ kin.J[3 * i:3 * i + 3]
 
 
 def _corner_columns(raw, spec, model):

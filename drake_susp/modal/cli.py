@@ -6,19 +6,23 @@
                            [--json cmp.json]
 
 MODEL is a shipped name (kunchev_fig1 ... kunchev_fig6, quarter_car) or a
-parameter file path. Without output options a summary is printed. All outputs
-are computed first and written atomically (temporary file, then rename), so
-bad input leaves no partial report. Bad input raises SuspensionDataError /
-ValueError, which the top-level CLI turns into one line on stderr and exit
-status 2 (``main`` here does the same when run on its own).
+parameter file path. Without output options a summary is printed. Output
+extensions are checked first (--report .md, --json .json, --plot/--frf .png,
+.svg, .pdf, .jpg); all outputs are computed, staged to temporary files and
+renamed into place together only if every one was written, so bad input or
+an unwritable path leaves no partial output and existing files untouched.
+Bad input raises SuspensionDataError / ValueError (OSError for paths), which
+the top-level CLI turns into one line on stderr and exit status 2 (``main``
+here does the same when run on its own).
 """
 
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from drake_susp.errors import SuspensionDataError
-from drake_susp.fileio import write_text_atomic
+from drake_susp.fileio import staged_outputs
 
 __all__ = ["add_modal_parser", "run_modal", "main"]
 
@@ -48,13 +52,26 @@ def _add_arguments(p):
     p.add_argument("--no-ride", action="store_true", help="skip the ride response")
 
 
+_SUFFIXES = {"report": (".md", ".markdown", ".txt"), "json": (".json",),
+             "plot": (".png", ".svg", ".pdf", ".jpg"), "frf": (".png", ".svg", ".pdf", ".jpg")}
+
+
+def _check_arguments(args):
+    for opt, allowed in _SUFFIXES.items():
+        path = getattr(args, opt, None)
+        if path is not None and not str(path).lower().endswith(allowed):
+            raise SuspensionDataError("command line", f"--{opt}",
+                                      f"{path}: expected a file ending in {', '.join(allowed)}")
+    if not args.speed > 0 or args.speed == float("inf"):
+        raise SuspensionDataError("command line", "--speed",
+                                  f"must be a finite speed > 0 m/s, got {args.speed}")
+
+
 def _ride(result, args):
     if args.no_ride:
         return None
     from drake_susp.modal.ride_response import MakeRoadInputModel, ride_rms
 
-    if not args.speed > 0:
-        raise SuspensionDataError("command line", "--speed", f"must be > 0, got {args.speed}")
     rim = MakeRoadInputModel(result.linear_model)
     return ride_rms(rim, args.road_class, args.speed)
 
@@ -65,6 +82,7 @@ def run_modal(args):
     from drake_susp.modal.report import compare_markdown, modal_report_markdown, \
         modal_result_json
 
+    _check_arguments(args)
     if args.compare and args.model:
         raise SuspensionDataError("command line", "model", "give MODEL or --compare, not both")
     if not args.compare and not args.model:
@@ -79,10 +97,11 @@ def run_modal(args):
         if args.json:
             payload = json.dumps({r.scheme: modal_result_json(r, ride)
                                   for r, ride in zip(results, rides)}, indent=1)
-        if args.report:
-            write_text_atomic(args.report, text)
-        if payload is not None:
-            write_text_atomic(args.json, payload)
+        with staged_outputs(args.report, args.json) as tmp:
+            if args.report:
+                tmp[str(Path(args.report))].write_text(text)
+            if payload is not None:
+                tmp[str(Path(args.json))].write_text(payload)
         if not args.report:
             sys.stdout.write(text)
         return 0
@@ -102,12 +121,17 @@ def run_modal(args):
         rim = MakeRoadInputModel(result.linear_model)
         figs.append((plots.plot_transmissibility(rim, f"{result.scheme}: transmissibility",
                                                  speed=args.speed), args.frf))
-    if args.report:
-        write_text_atomic(args.report, text)
-    if payload is not None:
-        write_text_atomic(args.json, payload)
-    for fig, path in figs:
-        plots.save_figure(fig, path)
+    try:
+        with staged_outputs(args.report, args.json, args.plot, args.frf) as tmp:
+            if args.report:
+                tmp[str(Path(args.report))].write_text(text)
+            if payload is not None:
+                tmp[str(Path(args.json))].write_text(payload)
+            for fig, path in figs:
+                plots.save_figure(fig, tmp[str(Path(path))], fmt=Path(path).suffix[1:])
+    finally:
+        for fig, _ in figs:
+            plots.close_figure(fig)
     if not (args.report or args.json or args.plot or args.frf):
         head = text.split("## Matrices")[0]
         sys.stdout.write(head)
@@ -121,8 +145,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         return run_modal(args)
-    except (ValueError, RuntimeError) as exc:
-        print(f"drake-susp modal: {exc}".splitlines()[0], file=sys.stderr)
+    except (ValueError, RuntimeError, OSError) as exc:
+        print(f"drake-susp modal: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
 
 

@@ -48,6 +48,12 @@ __all__ = [
 # Preload solve: the residual of the least-squares preload problem, relative
 # to the gravity load, above which the design pose cannot be an equilibrium.
 _PRELOAD_REL_TOL = 1e-9
+# Drake Linearize equilibrium check: max |xdot| at the design pose, relative
+# to g [m/s^2 or rad/s^2]; the preload solve leaves about 1e-12 g.
+_LINEARIZE_TOL = 1e-6
+# Smallest stiffness eigenvalue relative to the largest below which a mode
+# counts as a zero-frequency mechanism.
+_MECHANISM_REL_TOL = 1e-9
 
 
 @dataclass
@@ -138,46 +144,84 @@ def SolveStaticEquilibrium(params):
     """Preload the springs so that the design pose (q = 0) is the static
     equilibrium under gravity.
 
-    The unknowns are the spring tensions and bushing forces (the anti-roll
-    bars and lateral tyres carry no preload); the generalized force balance
-    tau_gravity + sum_i T_i * g_i = 0 (g_i from Drake Jacobians) is solved in
-    the least-squares minimum-norm sense (the four-wheel warp load, which
-    statics cannot fix, is zero). The residual is then evaluated on the
+    The unknowns are the tensions of the springs and bushings with a
+    positive stiffness (a zero-stiffness element cannot carry a preload; the
+    anti-roll bars and lateral tyres carry none); the generalized force
+    balance tau_gravity + sum_i T_i * g_i = 0 (g_i from Drake Jacobians) is
+    solved in the least-squares minimum-norm sense (the four-wheel warp load,
+    which statics cannot fix, is zero). The residual is then evaluated on the
     rebuilt preloaded plant.
+
+    Raises SuspensionDataError (naming the file and the parameter) when the
+    residual, either of the preload solve or of the rebuilt plant, exceeds
+    1e-9 of the largest generalized gravity load.
     """
     params = _as_params(params)
     elastic = MakeVehiclePlant(params, gravity=False)
     ctx = elastic.plant.CreateDefaultContext()
     tau_g = _gravity_generalized_force(elastic, ctx)
-    cols, names = [], []
-    for s in elastic.layout.springs:
-        if s.preloadable:
-            cols.append(-spring_length_gradient(elastic, ctx, s))
-            names.append(s.name)
     n = elastic.plant.num_velocities()
     coord_index = dict(zip(elastic.layout.coordinates, elastic.q_index))
+    cols, names, zero = [], [], []
+    for s in elastic.layout.springs:
+        if s.preloadable:
+            g = -spring_length_gradient(elastic, ctx, s)
+            if s.stiffness > 0:
+                cols.append(g)
+                names.append(s.name)
+            else:
+                zero.append((s.param or s.name, g))
     for js in elastic.layout.joint_springs:
         if js.preloadable:
             e = np.zeros(n)
             e[coord_index[js.coordinate]] = 1.0
-            cols.append(e)
-            names.append(js.name)
-    G = np.column_stack(cols)
-    sol, *_ = np.linalg.lstsq(G, -tau_g, rcond=None)
-    miss = G @ sol + tau_g
+            if js.stiffness > 0:
+                cols.append(e)
+                names.append(js.name)
+            else:
+                zero.append((js.param or js.name, e))
     scale = max(np.max(np.abs(tau_g)), 1.0)
-    if np.max(np.abs(miss)) > _PRELOAD_REL_TOL * scale:
-        worst = elastic.layout.coordinates[int(np.argmax(np.abs(miss[elastic.q_index])))]
-        raise SuspensionDataError(
-            params.path, worst,
-            "the design pose cannot be a static equilibrium: no spring preload balances "
-            "gravity in this coordinate")
+    tol = _PRELOAD_REL_TOL * scale
+    if cols:
+        G = np.column_stack(cols)
+        sol, *_ = np.linalg.lstsq(G, -tau_g, rcond=None)
+        miss = G @ sol + tau_g
+    else:
+        sol, miss = np.zeros(0), tau_g.copy()
+    if np.max(np.abs(miss)) > tol:
+        j = int(np.argmax(np.abs(miss[elastic.q_index])))
+        worst = elastic.layout.coordinates[j]
+        dj = elastic.q_index[j]
+        culprits = list(dict.fromkeys(p for p, g in zero if abs(g[dj]) > 1e-12))
+        text = (f"the design pose cannot be a static equilibrium: {abs(miss[dj]):.4g} "
+                f"N or N*m of gravity load in {worst} is carried by no spring")
+        if culprits:
+            raise SuspensionDataError(
+                params.path, ", ".join(culprits),
+                f"zero stiffness ({', '.join(c + ' = 0' for c in culprits)}); {text}")
+        raise SuspensionDataError(params.path, worst, text)
     preloads = dict(zip(names, sol))
     phys = MakeVehiclePlant(params, gravity=True, preloads=preloads)
     f0, _, _ = CalcGeneralizedForceJacobians(phys, with_gradient=False)
     i = phys.q_index
+    if np.max(np.abs(f0)) > tol:
+        j = int(np.argmax(np.abs(f0[i])))
+        raise SuspensionDataError(
+            params.path, _elements_on(phys, phys.layout.coordinates[j]),
+            f"the preloaded plant is not at equilibrium: residual {abs(f0[i][j]):.4g} N or N*m "
+            f"in {phys.layout.coordinates[j]} (> {_PRELOAD_REL_TOL:g} of the weight)")
     return StaticEquilibrium(phys, elastic, preloads, tau_g[i], f0[i],
                              float(np.max(np.abs(f0))))
+
+
+def _elements_on(vp, coordinate):
+    """Stiffness parameters of the elements that act on ``coordinate``."""
+    ctx = vp.plant.CreateDefaultContext()
+    k = vp.q_index[list(vp.layout.coordinates).index(coordinate)]
+    out = [s.param for s in vp.layout.springs
+           if s.param and abs(spring_length_gradient(vp, ctx, s)[k]) > 1e-12]
+    out += [js.param for js in vp.layout.joint_springs if js.coordinate == coordinate]
+    return ", ".join(dict.fromkeys(out)) or coordinate
 
 
 def CalcGeneralizedForceJacobians(vp, with_gradient=True):
@@ -250,7 +294,7 @@ def LinearizeVehicle(params):
     road = diagram.GetInputPort("road")
     road.FixValue(dctx, np.zeros(road.size()))
     lin = Linearize(diagram, dctx, road.get_index(), OutputPortSelection.kNoOutput,
-                    equilibrium_check_tolerance=1e300)
+                    equilibrium_check_tolerance=_LINEARIZE_TOL * vp.layout.gravity)
     timings["drake_linearize"] = time.perf_counter() - t0
 
     idx = np.concatenate([vp.q_index, n + vp.q_index])
@@ -268,21 +312,89 @@ def LinearizeVehicle(params):
         equilibrium=eq, params=params, timings=timings)
 
 
+def _paper_M_K(params, with_K=True):
+    """(M, K_sym) at the design pose, paper order (for the sensitivities)."""
+    if with_K:
+        eq = SolveStaticEquilibrium(params)
+        vp = eq.plant
+    else:
+        vp = MakeVehiclePlant(params, gravity=False)
+    M = _paper(vp, vp.plant.CalcMassMatrix(vp.plant.CreateDefaultContext()))
+    if not with_K:
+        return M, None
+    K = _paper(vp, CalcGeneralizedForceJacobians(vp)[1])
+    return M, 0.5 * (K + K.T)
+
+
+def _most_sensitive_parameters(params, quantity, count=3):
+    """Parameters ranked by |d quantity / dp| (forward finite differences).
+
+    ``quantity(params)`` -> float. Each parameter p is raised by 1 % of |p|
+    (of the median |value| of the parameters with the same unit if p = 0);
+    parameters whose perturbed set cannot be evaluated are skipped. Returns
+    the names of the ``count`` largest effects (largest first)."""
+    from drake_susp.modal.params import SEAT_SYMBOLS, SYMBOLS, _SEAT_RE
+
+    def unit(k):
+        if k in SYMBOLS:
+            return SYMBOLS[k][0]
+        m = _SEAT_RE.match(k)
+        return SEAT_SYMBOLS[m.group(1)][0] if m else ""
+
+    vals = params.values
+    refs = {}
+    for k, v in vals.items():
+        if v != 0.0:
+            refs.setdefault(unit(k), []).append(abs(v))
+    q0 = quantity(params)
+    effects = []
+    for k, v in vals.items():
+        if k == "g":
+            continue
+        h = 0.01 * (abs(v) if v != 0.0 else float(np.median(refs.get(unit(k), [1.0]))))
+        try:
+            dq = quantity(params.replace(**{k: v + h})) - q0
+        except (ValueError, RuntimeError):
+            continue
+        if np.isfinite(dq) and dq != 0.0:
+            effects.append((abs(dq), k))
+    effects.sort(reverse=True)
+    top = [k for e, k in effects[:count] if e >= 1e-3 * effects[0][0]]
+    return top
+
+
 def _check_mass_matrix(params, coords, M):
     w, V = np.linalg.eigh(0.5 * (M + M.T))
     if w[0] <= 1e-12 * max(w[-1], 1e-300):
         j = int(np.argmax(np.abs(V[:, 0])))
-        raise SuspensionDataError(params.path, coords[j],
-                                  f"singular mass matrix (eigenvalue {w[0]:.3g})")
+        top = _most_sensitive_parameters(
+            params, lambda p: np.linalg.eigvalsh(_paper_M_K(p, with_K=False)[0])[0])
+        raise SuspensionDataError(
+            params.path, ", ".join(top) or coords[j],
+            f"singular mass matrix (eigenvalue {w[0]:.3g}) in coordinate {coords[j]}; "
+            f"the parameters with the largest effect on it: {', '.join(top) or 'none'}")
 
 
 def _check_stability(params, coords, M, K):
     import scipy.linalg
 
     w, V = scipy.linalg.eigh(K, M)
-    if w[0] < -1e-9 * max(abs(w[-1]), 1e-300):
-        j = int(np.argmax(np.abs(V[:, 0]) * np.sqrt(np.diag(M))))
-        raise SuspensionDataError(
-            params.path, coords[j],
-            f"unstable equilibrium: stiffness eigenvalue {w[0]:.4g} 1/s^2 < 0 "
-            f"(mode dominated by {coords[j]})")
+    if w[0] > _MECHANISM_REL_TOL * max(abs(w[-1]), 1e-300):
+        return
+    j = int(np.argmax(np.abs(V[:, 0]) * np.sqrt(np.diag(M))))
+
+    def lam_min(p):
+        Mp, Kp = _paper_M_K(p)
+        return scipy.linalg.eigh(Kp, Mp, eigvals_only=True)[0]
+
+    top = _most_sensitive_parameters(params, lam_min)
+    names = ", ".join(top) or "none"
+    if w[0] < -_MECHANISM_REL_TOL * max(abs(w[-1]), 1e-300):
+        what = f"unstable equilibrium: stiffness eigenvalue {w[0]:.4g} 1/s^2 < 0"
+    else:
+        what = (f"zero-frequency mode (mechanism): stiffness eigenvalue {w[0]:.3g} 1/s^2, "
+                "nothing restrains it")
+    raise SuspensionDataError(
+        params.path, ", ".join(top) or coords[j],
+        f"{what}, mode dominated by coordinate {coords[j]}; parameters with the largest "
+        f"effect on its eigenvalue: {names}")

@@ -3,8 +3,10 @@
 Undamped modes: generalized symmetric eigenproblem K phi = omega^2 M phi with
 the total (elastic + geometric) K of the linearisation. Damped modes:
 eigenvalues lambda of Drake's linearised A; each undamped mode is paired
-with the eigenvalue whose eigenvector matches it best (mass-weighted MAC,
-optimal assignment), giving f_d = Im(lambda)/2pi and zeta = -Re(lambda)/|lambda|.
+with the eigenvalue nearest its modal-damping estimate (optimal assignment;
+mass-weighted MAC with eigenvectors where that is ambiguous, see
+solve_eigenproblems), giving f_d = Im(lambda)/2pi and
+zeta = -Re(lambda)/|lambda|.
 
 Energy shares: the modal kinetic energy phi^T M phi is split body by body
 (M = sum_b J_b^T I_b J_b with J_b the spatial Jacobian of body b at its CG)
@@ -57,7 +59,11 @@ class ModalResult:
         model: model name or file.
         scheme: parameter scheme.
         coordinates: generalized coordinate names (n,).
-        frequencies_hz: undamped natural frequencies f_n [Hz] (n,).
+        frequencies_hz: undamped natural frequencies f_n [Hz] (n,) from the
+            total K (elastic + geometric: gravity and spring preloads).
+        frequencies_elastic_hz: f_n [Hz] (n,) from K_elastic alone, i.e.
+            the paper's stiffness without geometric stiffness (sorted
+            ascending; not paired to the modes of frequencies_hz).
         damped_frequencies_hz: damped frequencies f_d = Im(lambda)/2pi [Hz]
             (n,); 0 for an overdamped mode.
         damping_ratios: zeta = -Re(lambda)/|lambda| [-] (n,); NaN for an
@@ -89,6 +95,7 @@ class ModalResult:
     scheme: str
     coordinates: tuple
     frequencies_hz: np.ndarray
+    frequencies_elastic_hz: np.ndarray
     damped_frequencies_hz: np.ndarray
     damping_ratios: np.ndarray
     eigenvalues: np.ndarray
@@ -115,24 +122,56 @@ class ModalResult:
         return len(self.coordinates)
 
 
-def solve_eigenproblems(M, K, A):
-    """The eigen step: (omega^2, Phi) of (K, M) and (lambda, V) of A."""
+def solve_eigenproblems(M, K, B, A):
+    """The eigen step: undamped modes of (K, M) and the paired damped
+    eigenvalues of A.
+
+    Returns (w2, Phi, lam): omega^2 (n,) and mass-normalised Phi (n, n) from
+    the symmetric generalized eigenproblem; lam (n,) the eigenvalue of A
+    (upper half plane, or real for an overdamped mode) paired with each
+    undamped mode. Only the eigenvalues of A are computed. Each undamped
+    mode k is paired with the eigenvalue nearest its modal-damping estimate
+    lambda_k = -zeta_k w_k + i w_k sqrt(1 - zeta_k^2), zeta_k = phi_k^T B
+    phi_k / (2 w_k) (optimal assignment); where that choice is ambiguous
+    (another eigenvalue within twice the distance) the candidates get an
+    eigenvector, the null vector of lambda^2 M + lambda B + K, and are
+    paired by mass-weighted MAC instead."""
     w2, Phi = scipy.linalg.eigh(K, M, check_finite=False)
-    lam, V = scipy.linalg.eig(A, check_finite=False)
-    return w2, Phi, lam, V
+    lam_all = scipy.linalg.eig(A, right=False, check_finite=False)
+    return w2, Phi, lam_all[_pair_modes(M, K, B, w2, Phi, lam_all)]
 
 
-def _pair_modes(M, Phi, lam, V, n):
+def _pair_modes(M, K, B, w2, Phi, lam):
     """Index into lam of the eigenvalue paired with each undamped mode."""
+    n = len(w2)
     cand = np.nonzero(lam.imag >= -1e-12 * np.maximum(np.abs(lam), 1.0))[0]
-    X = V[:n, cand]
-    num = np.abs(Phi.T @ M @ X) ** 2
-    den = np.outer(np.einsum("ij,ij->j", Phi, M @ Phi),
-                   np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
-    mac = num / den
-    rows, cols = linear_sum_assignment(-mac)
+    w = np.sqrt(np.maximum(w2, 0.0))
+    c = np.einsum("ij,ij->j", Phi, B @ Phi)                 # 2 zeta w
+    disc = w2 - 0.25 * c * c
+    est = -0.5 * c + 1j * np.sqrt(np.maximum(disc, 0.0)) + np.sqrt(np.maximum(-disc, 0.0)) * \
+        np.where(disc < 0, 1.0, 0.0)
+    dist = np.abs(lam[cand][None, :] - est[:, None]) / np.maximum(w, 1e-12)[:, None]
+    rows, cols = linear_sum_assignment(dist)
     out = np.empty(n, dtype=int)
     out[rows] = cand[cols]
+    chosen = dist[rows, cols]
+    ambiguous = set()
+    for r, col in zip(rows, cols):
+        near = np.nonzero(dist[r] <= 2.0 * chosen[r] + 1e-9)[0]
+        if len(near) > 1:
+            ambiguous.add(r)
+            ambiguous.update(int(np.argmin(dist[:, j])) for j in near)
+    if ambiguous:
+        modes = sorted(ambiguous)
+        cols_amb = sorted({int(c) for c in cols[np.isin(rows, modes)]})
+        X = np.column_stack([scipy.linalg.svd(l * l * M + l * B + K)[2][-1].conj()
+                             for l in lam[cand[cols_amb]]])
+        P = Phi[:, modes]
+        mac = np.abs(P.T @ M @ X) ** 2 / np.outer(
+            np.einsum("ij,ij->j", P, M @ P), np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
+        r2, c2 = linear_sum_assignment(-mac)
+        for i, j in zip(r2, c2):
+            out[modes[i]] = cand[cols_amb[j]]
     return out
 
 
@@ -216,7 +255,9 @@ def ComputeModes(model, *, closed_form_check=True):
 
     t0 = time.perf_counter()
     Ksym = 0.5 * (lm.K + lm.K.T)
-    w2, Phi, lam, V = solve_eigenproblems(lm.M, Ksym, lm.A)
+    w2, Phi, lam_m = solve_eigenproblems(lm.M, Ksym, lm.B, lm.A)
+    w2_el = scipy.linalg.eigh(0.5 * (lm.K_elastic + lm.K_elastic.T), lm.M, eigvals_only=True,
+                              check_finite=False)
     timings["eigen"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
@@ -225,9 +266,8 @@ def ComputeModes(model, *, closed_form_check=True):
         j = int(np.argmax(np.abs(Phi[:, k]) * scale))
         if Phi[j, k] < 0:
             Phi[:, k] *= -1.0
-    pair = _pair_modes(lm.M, Phi, lam, V, n)
-    lam_m = lam[pair]
     f_n = np.sqrt(np.maximum(w2, 0.0)) / (2 * np.pi)
+    f_el = np.sqrt(np.maximum(w2_el, 0.0)) / (2 * np.pi)
     f_d = np.abs(lam_m.imag) / (2 * np.pi)
     with np.errstate(invalid="ignore", divide="ignore"):
         zeta = np.where(np.abs(lam_m.imag) > 0, -lam_m.real / np.abs(lam_m), np.nan)
@@ -252,7 +292,7 @@ def ComputeModes(model, *, closed_form_check=True):
 
     return ModalResult(
         model=str(params.path), scheme=params.scheme, coordinates=lm.coordinates,
-        frequencies_hz=f_n, damped_frequencies_hz=f_d, damping_ratios=zeta,
+        frequencies_hz=f_n, frequencies_elastic_hz=f_el, damped_frequencies_hz=f_d, damping_ratios=zeta,
         eigenvalues=lam_m, mode_shapes=Phi, dominant_coordinates=dominant, labels=labels,
         energy_shares=shares, M=lm.M, K=lm.K, B=lm.B, K_elastic=lm.K_elastic,
         K_geometric=lm.K_geometric, A=lm.A, parameters=dict(params.values),

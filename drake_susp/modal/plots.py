@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from drake_susp.fileio import atomic_output  # noqa: E402
 from drake_susp.modal.ride_response import heave_transmissibility, road_frf  # noqa: E402
 
-__all__ = ["plot_mode_shapes", "plot_transmissibility", "save_figure"]
+__all__ = ["plot_mode_shapes", "plot_transmissibility", "save_figure", "close_figure"]
 
 
 def plot_mode_shapes(result, max_modes=None):
@@ -92,11 +92,19 @@ def _loglog_panel(ax, f, curves, floor=1e-8):
                   label=name)
 
 
-def save_figure(fig, path, dpi=110):
-    """Write a figure atomically and close it."""
+def save_figure(fig, path, dpi=110, fmt=None):
+    """Write a figure (atomically when ``fmt`` is None; with ``fmt`` given,
+    ``path`` is already a staged temporary file) and close it."""
     try:
+        if fmt is not None:
+            fig.savefig(path, dpi=dpi, format=fmt)
+            return
         with atomic_output(path) as tmp:
             fig.savefig(tmp, dpi=dpi, format=str(path).rsplit(".", 1)[-1] if "." in str(path)
                         else "png")
     finally:
         plt.close(fig)
+
+
+def close_figure(fig):
+    plt.close(fig)

@@ -61,6 +61,8 @@ def test_missing_parameter_names_file_and_key(tmp_path):
     raw["base"] = None
     base = yaml.safe_load((DATA_DIR / "kunchev_base.yaml").read_text())["parameters"]
     base.pop("cgz")
+    for unused in ("cgy", "ct", "Lgy"):       # Fig. 6 only: an error in a Fig. 2 file
+        base.pop(unused)
     raw["parameters"] = base
     path.write_text(yaml.safe_dump(raw))
     with pytest.raises(SuspensionDataError, match=r"car\.yaml: field 'cgz': missing"):

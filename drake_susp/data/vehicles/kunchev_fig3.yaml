@@ -17,4 +17,4 @@ parameters:
   Lsb: {value: 0.45, source: "typical value: anti-roll bar links 0.90 m apart"}
   crb: {value: 23000.0, source: "derived: 1.5 Hz rear ride frequency, spring acts directly on the axle"}
   betarb: {value: 1300.0, source: "derived: damping ratio 0.3 of the rear corner, damper on the axle"}
-  csb: {value: 6000.0, source: "derived: about 6 kN/m per wheel in roll"}
+  csb: {value: 6000.0, source: "derived: about 4.4 kN/m per wheel in roll, 2*csb*(Lsb/bkb)^2 (links 0.90 m apart, wheels 1.48 m apart), roll stiffness biased to the front"}

@@ -14,8 +14,8 @@ layout:
   seat_sides: [left, right, right]
 parameters:
   m0: {value: 900.0, source: "derived: 1140 kg sprung mass less the three 80 kg seats"}
-  J0x: {value: 330.0, source: "derived: base roll inertia less the seats (md*bd^2)"}
-  J0y: {value: 1740.0, source: "derived: base pitch inertia less the seats (md*L^2)"}
+  J0x: {value: 383.0, source: "derived: base roll inertia 430 less the seats about the sprung CG, sum of Jd_i + md_i*(bd_i^2 + Hd_i^2) = 16.2 + 16.2 + 15.0 = 47 kg*m^2"}
+  J0y: {value: 1736.0, source: "derived: base pitch inertia 1800 less the seats about the sprung CG, sum of Jd_i + md_i*(x_i^2 + Hd_i^2) = 7.0 + 7.0 + 50.2 = 64 kg*m^2"}
   Ldf: {value: 0.15, source: "typical value: front seat CG 0.15 m ahead of the sprung CG"}
   Ldb: {value: 0.75, source: "typical value: rear seat 0.90 m behind the front seats"}
   hds: {value: 0.10, source: "model only: seat spring line of action length"}
