@@ -4,11 +4,11 @@ Measures, in one process:
   1. data file -> Drake plant build -> static equilibrium -> exact
      linearisation (AutoDiff K, B; Drake Linearize A) -> eigen (+ labels),
      i.e. ComputeModes(file, closed_form_check=False); target < 0.5 s;
-  2. the eigen step alone on the Drake matrices against scipy on the
-     closed-form matrices of the same model: (a) the full step, symmetric
-     generalized eigenproblem of (K, M) plus eig of the 34x34 A, against the
-     same two scipy calls on the closed form; (b) its undamped part,
-     eigh(K, M), against scipy.linalg.eig(C, M). Target: both within 2x.
+  2. the eigen step alone (modes.solve_eigenproblems on the Drake matrices:
+     eigh(K, M), the eigenvalues of the 34x34 A and their pairing to the
+     undamped modes) against plain scipy.linalg.eig(C, M) on the
+     closed-form matrices of the same model. Target: within 2x. This is the
+     target ratio; the other ratios are printed for information.
 
 Prints the timings, the ratios and PASS/FAIL. Run:
     /work/venv/bin/python benchmarks/modal.py
@@ -66,22 +66,24 @@ def main():
     Minv = np.linalg.inv(cf.M)
     A_cf = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ cf.C, -Minv @ cf.B]])
 
-    t_ours = _best(lambda: solve_eigenproblems(M, K, A))
-    t_like = _best(lambda: (scipy.linalg.eigh(cf.C, cf.M), scipy.linalg.eig(A_cf)))
-    t_und = _best(lambda: scipy.linalg.eigh(K, M, check_finite=False))
+    B = lm.B
+    t_step = _best(lambda: solve_eigenproblems(M, K, B, A))
     t_eig = _best(lambda: scipy.linalg.eig(cf.C, cf.M))
-    r_full, r_und = t_ours / t_like, t_und / t_eig
-    print(f"eigen step, Drake matrices: eigh(K, M) + eig(A)   {1e6 * t_ours:8.1f} us")
-    print(f"  same calls, closed-form matrices                {1e6 * t_like:8.1f} us"
-          f"  ratio {r_full:.2f}")
-    print(f"undamped part, Drake matrices: eigh(K, M)          {1e6 * t_und:8.1f} us")
-    print(f"  scipy.linalg.eig(C, M), closed-form matrices    {1e6 * t_eig:8.1f} us"
-          f"  ratio {r_und:.2f}")
-    print(f"  (full eigen step / scipy eig(C, M) = {t_ours / t_eig:.2f}: the full step also "
-          "solves the 34x34 damped eigenproblem)")
-    ok2 = r_full <= EIGEN_RATIO_TARGET and r_und <= EIGEN_RATIO_TARGET
-    print(f"  eigen ratios {r_full:.2f}, {r_und:.2f} (target <= {EIGEN_RATIO_TARGET}): "
-          f"{'PASS' if ok2 else 'FAIL'}")
+    t_und = _best(lambda: scipy.linalg.eigh(K, M, check_finite=False))
+    t_old = _best(lambda: (scipy.linalg.eigh(K, M, check_finite=False),
+                           scipy.linalg.eig(A, check_finite=False)))
+    ratio = t_step / t_eig
+    print(f"eigen step, Drake matrices (eigh(K, M) + eigvals(A) + pairing) {1e6 * t_step:8.1f} us")
+    print(f"scipy.linalg.eig(C, M), closed-form matrices                 {1e6 * t_eig:8.1f} us")
+    print(f"  TARGET RATIO eigen step / scipy eig(C, M) = {ratio:.2f} "
+          f"(target <= {EIGEN_RATIO_TARGET})")
+    print("  for information:")
+    print(f"    eigh(K, M) alone                          {1e6 * t_und:8.1f} us  "
+          f"ratio {t_und / t_eig:.2f}")
+    print(f"    eigh(K, M) + eig(A) with eigenvectors     {1e6 * t_old:8.1f} us  "
+          f"ratio {t_old / t_eig:.2f}")
+    ok2 = ratio <= EIGEN_RATIO_TARGET
+    print(f"  eigen step target: {'PASS' if ok2 else 'FAIL'}")
     print("OVERALL:", "PASS" if ok1 and ok2 else "FAIL")
     return 0 if ok1 and ok2 else 1
 

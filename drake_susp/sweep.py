@@ -108,6 +108,8 @@ class _Probe:
         # rack moves with the spring locked (its length row replaces travel).
         self.locked_spring = SpringLengthRow(model, kin)
         self.travel_row = closure.n_constraints
+        self._unit_travel = np.zeros(closure.n_rows)
+        self._unit_travel[self.travel_row] = 1.0
 
     def capture(self, pt):
         """Raw state at a converged pose: all point positions P (3 x K) and
@@ -123,11 +125,15 @@ class _Probe:
     def _steer_tangent(self, pt):
         """dv per unit rack travel with the spring length (or, without a
         spring, the wheel travel) held."""
+        y = lu_solve(pt.lu, self.rack_rhs)
         if not self.locked_spring:
-            return lu_solve(pt.lu, self.rack_rhs)
-        J = pt.J.copy()
-        J[self.travel_row] = self.locked_spring.evaluate_row(self.closure.kin)
-        return np.linalg.solve(J, self.rack_rhs)
+            return y
+        # Replace the travel row by the spring-length row: a rank-one change
+        # of J, solved with J's LU factors (Sherman-Morrison).
+        i = self.travel_row
+        c = self.locked_spring.evaluate_row(self.closure.kin) - pt.J[i]
+        w = lu_solve(pt.lu, self._unit_travel)
+        return y - w * (c @ y) / (1.0 + c @ w)
 
     def view(self, raw):
         """Named per-sample vectors from the stacked raw arrays."""

@@ -135,7 +135,8 @@ def solve_eigenproblems(M, K, B, A):
     phi_k / (2 w_k) (optimal assignment); where that choice is ambiguous
     (another eigenvalue within twice the distance) the candidates get an
     eigenvector, the null vector of lambda^2 M + lambda B + K, and are
-    paired by mass-weighted MAC instead."""
+    paired by mass-weighted MAC instead (all modes, against all candidate
+    eigenvalues, if any mode is overdamped)."""
     w2, Phi = scipy.linalg.eigh(K, M, check_finite=False)
     lam_all = scipy.linalg.eig(A, right=False, check_finite=False)
     return w2, Phi, lam_all[_pair_modes(M, K, B, w2, Phi, lam_all)]
@@ -148,8 +149,7 @@ def _pair_modes(M, K, B, w2, Phi, lam):
     w = np.sqrt(np.maximum(w2, 0.0))
     c = np.einsum("ij,ij->j", Phi, B @ Phi)                 # 2 zeta w
     disc = w2 - 0.25 * c * c
-    est = -0.5 * c + 1j * np.sqrt(np.maximum(disc, 0.0)) + np.sqrt(np.maximum(-disc, 0.0)) * \
-        np.where(disc < 0, 1.0, 0.0)
+    est = -0.5 * c + np.where(disc >= 0, 1j * np.sqrt(np.abs(disc)), np.sqrt(np.abs(disc)))
     dist = np.abs(lam[cand][None, :] - est[:, None]) / np.maximum(w, 1e-12)[:, None]
     rows, cols = linear_sum_assignment(dist)
     out = np.empty(n, dtype=int)
@@ -161,9 +161,12 @@ def _pair_modes(M, K, B, w2, Phi, lam):
         if len(near) > 1:
             ambiguous.add(r)
             ambiguous.update(int(np.argmin(dist[:, j])) for j in near)
+    if np.any(disc < 0) or np.any(np.abs(lam[out].imag) <= 1e-12 * np.abs(lam[out])):
+        ambiguous = set(range(n))            # overdamped: the estimate means little
     if ambiguous:
         modes = sorted(ambiguous)
-        cols_amb = sorted({int(c) for c in cols[np.isin(rows, modes)]})
+        cols_amb = (list(range(len(cand))) if len(modes) == n else
+                    sorted({int(c) for c in cols[np.isin(rows, modes)]}))
         X = np.column_stack([scipy.linalg.svd(l * l * M + l * B + K)[2][-1].conj()
                              for l in lam[cand[cols_amb]]])
         P = Phi[:, modes]
@@ -292,7 +295,8 @@ def ComputeModes(model, *, closed_form_check=True):
 
     return ModalResult(
         model=str(params.path), scheme=params.scheme, coordinates=lm.coordinates,
-        frequencies_hz=f_n, frequencies_elastic_hz=f_el, damped_frequencies_hz=f_d, damping_ratios=zeta,
+        frequencies_hz=f_n, frequencies_elastic_hz=f_el, damped_frequencies_hz=f_d,
+        damping_ratios=zeta,
         eigenvalues=lam_m, mode_shapes=Phi, dominant_coordinates=dominant, labels=labels,
         energy_shares=shares, M=lm.M, K=lm.K, B=lm.B, K_elastic=lm.K_elastic,
         K_geometric=lm.K_geometric, A=lm.A, parameters=dict(params.values),
