@@ -42,6 +42,11 @@ def main(argv=None):
 
 
 def run(a):
+    import math
+
+    for opt, val in (("--duration", a.duration), ("--speed", a.speed)):
+        if not (val > 0 and math.isfinite(val)):
+            raise ValueError(f"{opt} must be a finite number > 0, got {val:g}")
     sim = MakeRideSimulationDiagram(a.model, a.road_class, a.speed, a.seed, linear=a.linear)
     simulator = Simulator(sim.diagram)
     simulator.get_mutable_integrator().set_target_accuracy(1e-6)

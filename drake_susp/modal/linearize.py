@@ -330,7 +330,8 @@ def _most_sensitive_parameters(params, quantity, count=3):
     """Parameters ranked by |d quantity / dp| (forward finite differences).
 
     ``quantity(params)`` -> float. Each parameter p is raised by 1 % of |p|
-    (of the median |value| of the parameters with the same unit if p = 0);
+    (of the median |value| of the parameters with the same unit if |p| is
+    below 1e-3 of that median);
     parameters whose perturbed set cannot be evaluated are skipped. Returns
     the names of the ``count`` largest effects (largest first)."""
     from drake_susp.modal.params import SEAT_SYMBOLS, SYMBOLS, _SEAT_RE
@@ -351,7 +352,8 @@ def _most_sensitive_parameters(params, quantity, count=3):
     for k, v in vals.items():
         if k == "g":
             continue
-        h = 0.01 * (abs(v) if v != 0.0 else float(np.median(refs.get(unit(k), [1.0]))))
+        ref = float(np.median(refs.get(unit(k), [1.0])))
+        h = 0.01 * (abs(v) if abs(v) > 1e-3 * ref else ref)   # ~0: a step of the unit's scale
         try:
             dq = quantity(params.replace(**{k: v + h})) - q0
         except (ValueError, RuntimeError):

@@ -137,44 +137,61 @@ def solve_eigenproblems(M, K, B, A):
     eigenvector, the null vector of lambda^2 M + lambda B + K, and are
     paired by mass-weighted MAC instead (all modes, against all candidate
     eigenvalues, if any mode is overdamped)."""
-    w2, Phi = scipy.linalg.eigh(K, M, check_finite=False)
-    lam_all = scipy.linalg.eig(A, right=False, check_finite=False)
+    # LAPACK directly (dsygv: Phi^T M Phi = I; dgeev without eigenvectors):
+    # the scipy.linalg wrappers' overhead is a sizeable part at n = 17.
+    w2, Phi, info = scipy.linalg.lapack.dsygv(K, M)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"eigh(K, M) failed (LAPACK dsygv info {info})")
+    wr, wi, _, _, info = scipy.linalg.lapack.dgeev(A, compute_vl=0, compute_vr=0)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"eig(A) failed (LAPACK dgeev info {info})")
+    lam_all = wr + 1j * wi
     return w2, Phi, lam_all[_pair_modes(M, K, B, w2, Phi, lam_all)]
 
 
 def _pair_modes(M, K, B, w2, Phi, lam):
     """Index into lam of the eigenvalue paired with each undamped mode."""
     n = len(w2)
-    cand = np.nonzero(lam.imag >= -1e-12 * np.maximum(np.abs(lam), 1.0))[0]
+    cand = np.nonzero(lam.imag >= 0.0)[0]        # dgeev: conjugate pairs exactly
+    lc = lam[cand]
     w = np.sqrt(np.maximum(w2, 0.0))
-    c = np.einsum("ij,ij->j", Phi, B @ Phi)                 # 2 zeta w
+    Bm = Phi.T @ B @ Phi                                    # modal damping
+    c = Bm.diagonal().copy()                                # 2 zeta w
     disc = w2 - 0.25 * c * c
     est = -0.5 * c + np.where(disc >= 0, 1j * np.sqrt(np.abs(disc)), np.sqrt(np.abs(disc)))
-    dist = np.abs(lam[cand][None, :] - est[:, None]) / np.maximum(w, 1e-12)[:, None]
-    rows, cols = linear_sum_assignment(dist)
-    out = np.empty(n, dtype=int)
-    out[rows] = cand[cols]
-    chosen = dist[rows, cols]
-    ambiguous = set()
-    for r, col in zip(rows, cols):
-        near = np.nonzero(dist[r] <= 2.0 * chosen[r] + 1e-9)[0]
-        if len(near) > 1:
-            ambiguous.add(r)
-            ambiguous.update(int(np.argmin(dist[:, j])) for j in near)
-    if np.any(disc < 0) or np.any(np.abs(lam[out].imag) <= 1e-12 * np.abs(lam[out])):
-        ambiguous = set(range(n))            # overdamped: the estimate means little
-    if ambiguous:
-        modes = sorted(ambiguous)
-        cols_amb = (list(range(len(cand))) if len(modes) == n else
-                    sorted({int(c) for c in cols[np.isin(rows, modes)]}))
-        X = np.column_stack([scipy.linalg.svd(l * l * M + l * B + K)[2][-1].conj()
-                             for l in lam[cand[cols_amb]]])
-        P = Phi[:, modes]
-        mac = np.abs(P.T @ M @ X) ** 2 / np.outer(
-            np.einsum("ij,ij->j", P, M @ P), np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
-        r2, c2 = linear_sum_assignment(-mac)
-        for i, j in zip(r2, c2):
-            out[modes[i]] = cand[cols_amb[j]]
+    # one Newton step on the Schur complement q_k(l) - sum_j (l Bm_kj)^2 / q_j(l),
+    # q_j(l) = l^2 + l Bm_jj + w_j^2: the coupling by off-diagonal modal damping
+    L = est[:, None]
+    q = L * L + L * c[None, :] + w2[None, :]
+    np.fill_diagonal(q, 1.0)
+    off = (L * Bm) ** 2 / q
+    np.fill_diagonal(off, 0.0)
+    est = est + off.sum(axis=1) / (2.0 * est + c)
+    dist = np.abs(lc[None, :] - est[:, None]) / np.maximum(w, 1e-12)[:, None]
+    rows, cols = linear_sum_assignment(dist)                # rows = 0..n-1
+    out = cand[cols]
+    if disc.min() < 0 or (lc[cols].imag == 0.0).any():
+        modes, cols_amb = np.arange(n), np.arange(len(cand))    # overdamped
+    else:
+        near = dist <= 2.0 * dist[rows, cols][:, None] + 1e-9
+        amb = np.nonzero(near.sum(axis=1) > 1)[0]
+        if len(amb) == 0:
+            return out
+        cols_amb = np.union1d(np.nonzero(near[amb].any(axis=0))[0], cols[amb])
+        in_amb = np.zeros(len(cand), dtype=bool)
+        in_amb[cols_amb] = True
+        mask = in_amb[cols]
+        mask[amb] = True
+        modes = np.nonzero(mask)[0]
+    # eigenvectors of the candidates: one inverse-iteration step on
+    # (l^2 M + l B + K) x = M phi (the null vector dominates the solution)
+    rhs = M @ Phi[:, modes].sum(axis=1)
+    X = np.column_stack([np.linalg.solve(l * l * M + l * B + K, rhs + 0j) for l in lc[cols_amb]])
+    P = Phi[:, modes]
+    mac = np.abs(P.T @ M @ X) ** 2 / np.outer(
+        np.einsum("ij,ij->j", P, M @ P), np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
+    r2, c2 = linear_sum_assignment(-mac)
+    out[modes[r2]] = cand[cols_amb[c2]]
     return out
 
 

@@ -55,7 +55,7 @@ def plot_transmissibility(rim, title="", speed=None, f_hz=None):
     Hw = road_frf(rim, f)
     k_fl = rim.wheels.index("FL") if "FL" in rim.wheels else 0
     names = rim.output_names
-    groups = [("body accelerations per road height [1/s^2]",
+    groups = [("body accelerations per road height [1/s^2; pitch, roll: rad/(s^2 m)]",
                [i for i, s in enumerate(names) if s.endswith("_acc")]),
               ("suspension travel per road height [-]",
                [i for i, s in enumerate(names) if s.startswith("travel_")]),

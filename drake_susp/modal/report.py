@@ -70,13 +70,18 @@ def modal_report_markdown(result, ride=None):
            f"Static equilibrium residual (max generalized force at the design pose): "
            f"{r.equilibrium_residual:.3e} N or N*m", "",
            "## Modes", "",
-           "f_n: undamped, generalized eigenproblem of (K, M) with the total K. f_d and "
+           "f_n: undamped, generalized eigenproblem of (K, M) with the total K (elastic + "
+           "geometric: gravity and spring preloads). f_n elastic: the same with K_elastic "
+           "only (the paper's stiffness), k-th lowest, not paired by shape. f_d and "
            "zeta: eigenvalues of Drake's linearised A, paired to the undamped modes by "
-           "mass-weighted MAC. Energy shares: modal kinetic energy.", "",
-           "| # | f_n [Hz] | f_d [Hz] | zeta | dominant coordinate | label | energy shares |",
-           "|---|---|---|---|---|---|---|"]
+           "their modal-damping estimate (MAC where ambiguous). Energy shares: modal "
+           "kinetic energy.", "",
+           "| # | f_n [Hz] | f_n elastic [Hz] | f_d [Hz] | zeta | dominant coordinate | label "
+           "| energy shares |",
+           "|---|---|---|---|---|---|---|---|"]
     for k in range(n):
-        out.append(f"| {k + 1} | {r.frequencies_hz[k]:.4f} | {r.damped_frequencies_hz[k]:.4f} "
+        out.append(f"| {k + 1} | {r.frequencies_hz[k]:.4f} | {r.frequencies_elastic_hz[k]:.4f} "
+                   f"| {r.damped_frequencies_hz[k]:.4f} "
                    f"| {_fmt(r.damping_ratios[k], 3)} | {r.dominant_coordinates[k]} "
                    f"| {r.labels[k]} | {_shares_text(r.energy_shares[k])} |")
     out += ["", "### Mode shapes (mass-normalised, columns = modes)", "",
@@ -138,7 +143,8 @@ def _nan_to_none(x):
 
 def modal_result_json(result, ride=None):
     """JSON-ready dict. Keys: frequencies_hz, damping_ratios, modes,
-    coordinates, M, K, B, parameters, plus damped_frequencies_hz, K_elastic,
+    coordinates, M, K, B, parameters, plus frequencies_elastic_hz (f_n from
+    K_elastic alone), damped_frequencies_hz, K_elastic,
     K_geometric, equilibrium_residual, closed_form, ride (if given)."""
     r = result
     modes = []
@@ -158,6 +164,7 @@ def modal_result_json(result, ride=None):
         "model": r.model, "scheme": r.scheme, "units": "SI",
         "coordinates": list(r.coordinates),
         "frequencies_hz": [float(f) for f in r.frequencies_hz],
+        "frequencies_elastic_hz": [float(f) for f in r.frequencies_elastic_hz],
         "damped_frequencies_hz": [float(f) for f in r.damped_frequencies_hz],
         "damping_ratios": [_nan_to_none(z) for z in r.damping_ratios],
         "modes": modes,

@@ -232,12 +232,13 @@ class RideSimulation:
 
 
 def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear=False,
-                              ramp_m=10.0, coherence_same_road=False):
+                              ramp_m=10.0, coherence_same_road=False, n_terms=1000):
     """Diagram with the vehicle (full preloaded MultibodyPlant diagram, or its
     Drake linearisation as a LinearSystem), an ISO 8608 road source
     (drake_susp.ride RoadProfileSource, one random profile per track, rear
     wheels delayed by wheelbase / V, faded in over ``ramp_m``), and
-    VectorLogSink loggers of the state and the road heights."""
+    VectorLogSink loggers of the state and the road heights. ``n_terms``:
+    harmonics per synthesised profile (see iso8608.random_road_profile)."""
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.primitives import LinearSystem, LogVectorOutput, Multiplexer
 
@@ -249,8 +250,9 @@ def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear
     lm = LinearizeVehicle(params)
     nw, n = len(lm.wheels), lm.num_dof
     rng = np.random.default_rng(seed)
-    left = random_road_profile(road_class, rng)
-    right = left if coherence_same_road else random_road_profile(road_class, rng)
+    left = random_road_profile(road_class, rng, n_terms=n_terms)
+    right = left if coherence_same_road else random_road_profile(road_class, rng,
+                                                                  n_terms=n_terms)
     offsets = np.max(lm.wheel_x) - lm.wheel_x
     profiles = [_FadedProfile(left if w.endswith("L") or w == "W" else right, off, ramp_m)
                 for w, off in zip(lm.wheels, offsets)]

@@ -101,3 +101,40 @@ def test_power_unit_and_seat_labels():
     # each seat mode is near its own sqrt(cd/md)
     f_alone = np.sqrt(v["cd1"] / v["md1"]) / (2 * np.pi)
     assert all(abs(f / f_alone - 1.0) < 0.25 for f in seat_f)
+
+
+@pytest.mark.parametrize("name, damping", [("kunchev_fig6", {}),
+                                           ("kunchev_fig2", {"betarf": 2e4, "betarb": 2e4})])
+def test_paired_eigenvalue_is_the_one_whose_eigenvector_matches_the_mode(name, damping):
+    """The eigen step computes no eigenvectors of A; its pairing must agree with
+    the mass-weighted MAC of the full eigenvectors (A x = lambda x, top half)."""
+    import scipy.linalg
+    from scipy.optimize import linear_sum_assignment
+
+    from drake_susp.modal import ComputeModes, load_vehicle_parameters
+
+    r = ComputeModes(load_vehicle_parameters(name).replace(**damping), closed_form_check=False)
+    n, M, Phi = r.num_dof, r.M, r.mode_shapes
+    lam, V = scipy.linalg.eig(r.A)
+    up = np.nonzero(lam.imag >= 0)[0]
+    X = V[:n, up]
+    mac = np.abs(Phi.T @ M @ X) ** 2 / np.outer(
+        np.einsum("ij,ij->j", Phi, M @ Phi), np.real(np.einsum("ij,ij->j", X.conj(), M @ X)))
+    rows, cols = linear_sum_assignment(-mac)
+    assert np.allclose(r.eigenvalues[rows], lam[up[cols]], rtol=1e-9, atol=1e-9)
+
+
+def test_elastic_frequencies_equal_the_paper_closed_form():
+    """f_n from K_elastic at the paper's assumptions (H = 0) are the roots of
+    det(C - w^2 M) with the closed-form C, M of Kunchev & Pavlov."""
+    import scipy.linalg
+
+    from drake_susp.modal import ComputeModes, closed_form_matrices, load_vehicle_parameters
+    from drake_susp.modal.closed_form import paper_assumption_parameters
+
+    pa = paper_assumption_parameters(load_vehicle_parameters("kunchev_fig1"))
+    cf = closed_form_matrices(pa)
+    w2 = np.sort(scipy.linalg.eigvalsh(cf.C, cf.M))
+    r = ComputeModes(pa, closed_form_check=False)
+    assert np.allclose(r.frequencies_elastic_hz, np.sqrt(w2) / (2 * np.pi), rtol=1e-9)
+    assert r.frequencies_hz[0] < 0.9 * r.frequencies_elastic_hz[0]   # compressed tyres

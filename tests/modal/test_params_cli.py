@@ -38,8 +38,18 @@ def test_shipped_models():
     (lambda p, r: p.update(bogus=1.0), "bogus", "unknown parameter key"),
     (lambda p, r: r.update(units="mm"), "units", "SI"),
     (lambda p, r: r.update(base=None, parameters={"m0": 1000.0}), "g", "missing"),
-    (lambda p, r: p.update(Jpxf=1e-20, Lmpf=0.0), "phi", "singular mass matrix"),
-    (lambda p, r: p.update(Lgz=0.001), "", "unstable equilibrium"),
+    # arm CG on the pivot axis with no inertia about it: both parameters named
+    (lambda p, r: p.update(Jpxf=1e-20, Lmpf=0.0), "Jpxf, Lmpf", "singular mass matrix"),
+    # the compressed tyre column T/Lgz destabilises; Lgz is the parameter to raise
+    (lambda p, r: p.update(Lgz=0.001), "Lgz", "unstable equilibrium"),
+    # no tyre stiffness: nothing carries the weight
+    (lambda p, r: p.update(cgz=0.0), "cgz", "zero stiffness"),
+    (lambda p, r: p.update(crf=0.0), "crf", "cannot be a static equilibrium"),
+    # keys of other schemes
+    (lambda p, r: p.update(md1=80.0), "md1", "not used by scheme kunchev_fig2"),
+    (lambda p, r: p.update(mgr=90.0), "mgr", "not used by scheme"),
+    (lambda p, r: p.update(md=150.0), "md", "not used by scheme"),
+    (lambda p, r: p.update(Lkb=0.45), "Lkb", "not used by scheme"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_report(tmp_path, capsys, edit, field, reason):
     path = _write(tmp_path, edit)
@@ -98,3 +108,70 @@ def test_compare_and_plots(tmp_path):
     png, frf = tmp_path / "m.png", tmp_path / "f.png"
     assert main(["quarter_car", "--plot", str(png), "--frf", str(frf), "--no-ride"]) == 0
     assert png.read_bytes()[:4] == b"\x89PNG" and frf.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("base, edit, field, words", [
+    ("kunchev_fig4", dict(cde=0.0), "cde", ("zero stiffness", "zd")),
+    ("kunchev_fig5", dict(cd1=0.0), "cd1", ("zero stiffness", "zd1")),
+    # mounts in one transverse line: nothing resists power-unit pitch
+    ("kunchev_fig4", dict(ld=0.0), "ld", ("zero-frequency mode", "psid")),
+])
+def test_zero_stiffness_support_or_mechanism_is_rejected(tmp_path, capsys, base, edit, field,
+                                                         words):
+    path = _write(tmp_path, lambda p, r: p.update(edit), base=base)
+    code = main([str(path), "--report", str(tmp_path / "out.md"), "--no-ride"])
+    err = capsys.readouterr().err
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert f"field '{field}" in err and all(w in err for w in words)
+    assert list(tmp_path.iterdir()) == [path]
+
+
+def test_inherited_unused_keys_are_dropped_not_reported():
+    p = load_vehicle_parameters("kunchev_fig2")      # base file carries cgy, ct, Lgy (Fig. 6)
+    assert not {"cgy", "ct", "Lgy"} & set(p.values)
+    assert {"cgy", "ct", "Lgy"} <= set(load_vehicle_parameters("kunchev_fig6").values)
+
+
+def test_numeric_string_values_are_accepted(tmp_path):
+    # PyYAML 1.1 reads 1.0e6 (no sign in the exponent) as a string
+    path = _write(tmp_path, lambda p, r: None)
+    path.write_text(path.read_text() + "")
+    raw = yaml.safe_load(path.read_text())
+    raw["parameters"] = {"cgz": "2.0e5"}
+    path.write_text(yaml.safe_dump(raw))
+    assert load_vehicle_parameters(path).values["cgz"] == 2.0e5
+
+
+def test_failed_output_leaves_existing_files_untouched(tmp_path, capsys):
+    ok = tmp_path / "ok.md"
+    ok.write_text("old report")
+    new = tmp_path / "new.png"
+    code = main(["quarter_car", "--report", str(ok), "--plot", str(new),
+                 "--json", "/proc/x.json", "--no-ride"])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err and "/proc/x.json" in err
+    assert ok.read_text() == "old report"
+    assert sorted(tmp_path.iterdir()) == [ok]
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["--json", "out.txt"], "--json"), (["--report", "out.json"], "--report"),
+    (["--plot", "m.csv"], "--plot"), (["--speed", "-5"], "--speed"),
+])
+def test_bad_output_extension_or_speed_is_rejected_first(tmp_path, capsys, argv, option):
+    argv = [a if not a.startswith("out") and not a.startswith("m.") else str(tmp_path / a)
+            for a in argv]
+    code = main(["quarter_car", "--report", str(tmp_path / "r.md")] + argv)
+    err = capsys.readouterr().err
+    assert code == 2 and option in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_json_reports_elastic_and_total_frequencies(tmp_path):
+    js = tmp_path / "q.json"
+    assert main(["kunchev_fig2", "--json", str(js), "--no-ride"]) == 0
+    data = json.loads(js.read_text())
+    f_tot, f_el = data["frequencies_hz"], data["frequencies_elastic_hz"]
+    assert len(f_el) == len(f_tot) == 7
+    # the compressed tyres (preload at depth Rk below the arm axis) soften the body modes
+    assert f_el[0] > 1.1 * f_tot[0]

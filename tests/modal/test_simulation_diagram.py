@@ -7,9 +7,11 @@ from drake_susp.modal.ride_response import MakeRideSimulationDiagram
 
 
 def _run(linear, T=0.4):
-    sim = MakeRideSimulationDiagram("quarter_car", "C", 20.0, seed=3, linear=linear, ramp_m=2.0)
+    # 100 harmonics: the road still moves by centimetres, at a tenth of the cost
+    sim = MakeRideSimulationDiagram("quarter_car", "C", 20.0, seed=3, linear=linear, ramp_m=2.0,
+                                    n_terms=100)
     s = Simulator(sim.diagram)
-    s.get_mutable_integrator().set_target_accuracy(1e-9)
+    s.get_mutable_integrator().set_target_accuracy(1e-8)
     s.AdvanceTo(T)
     log = sim.state_logger.FindLog(s.get_context())
     road = sim.road_logger.FindLog(s.get_context())

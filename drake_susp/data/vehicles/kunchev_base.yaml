@@ -46,11 +46,11 @@ parameters:
   H: {value: 0.25, source: "typical value: arm pivots about 0.3 m above ground, sprung CG about 0.55 m (gillespie)"}
   hcf: {value: 0.35, source: "typical value: installed spring length (model only: preload geometric stiffness)"}
   hcb: {value: 0.30, source: "typical value: installed spring length (model only)"}
-  Lgz: {value: 10.0, source: "model only: long vertical tyre spring line so the tyre force stays (nearly) vertical when the contact moves sideways; its preload adds only preload/Lgz of transverse stiffness"}
+  Lgz: {value: 10.0, source: "model only: long vertical tyre spring line so the tyre force stays (nearly) vertical when the contact moves sideways; its preload adds only preload/Lgz of transverse stiffness; the vertical preload at depth Rk below the arm axis still gives -T*Rk per arm"}
   Lgy: {value: 0.30, source: "model only: length of the lateral tyre spring line"}
   cgz: {value: 200000.0, source: "typical value: passenger tyre vertical rate about 200 N/mm (gillespie)"}
   cgy: {value: 120000.0, source: "typical value: passenger tyre lateral carcass rate about 120 N/mm (reimpell)"}
-  crf: {value: 45000.0, source: "derived: 1.3 Hz front ride frequency on 340 kg corner mass, wheel rate 25.6 kN/m / motion ratio 0.75^2 (gillespie)"}
+  crf: {value: 45000.0, source: "derived: 1.3 Hz front ride frequency on 340 kg corner mass, wheel rate 25.6 kN/m / motion ratio 0.75^2 (gillespie); these ride frequencies hold for K_elastic, the paper stiffness: the tyre-preload geometric stiffness -T*Rk on the arms (no lateral tyre stiffness, Figs. 1-5) lowers the bounce mode to about 1.09 Hz (report: f_n vs f_n elastic)"}
   crb: {value: 37500.0, source: "derived: 1.5 Hz rear ride frequency on 230 kg corner mass, wheel rate 22.7 kN/m / motion ratio ~0.77^2 (gillespie)"}
   csf: {value: 15000.0, source: "derived: anti-roll bar adds about 12 kN/m per wheel in roll (milliken)"}
   csb: {value: 8000.0, source: "derived: about 6 kN/m per wheel in roll, roll stiffness biased to the front (milliken)"}
