@@ -2,27 +2,14 @@
 point riding on the carrier, option-dependent assembly, outputs that must
 survive a failed run, non-finite CLI input, several dampers."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
-import yaml
 
 from drake_susp import MakeSuspensionModel, RunKinematicSweep, SuspensionDataError
 from drake_susp.cli import main
 from drake_susp.errors import AssemblyError
-from drake_susp.hardpoints import resolve_model_path
 from drake_susp.position import SolveOptions
-
-
-def _raw(name):
-    return yaml.safe_load(resolve_model_path(name).read_text())
-
-
-def _write(tmp_path, stem, raw):
-    path = Path(tmp_path) / f"{stem}.yaml"
-    path.write_text(yaml.safe_dump(raw, sort_keys=False))
-    return path
+from conftest import _shipped_raw as _raw, _write_yaml as _write
 
 
 def test_rs_apex_on_hinge_line_is_a_data_error(tmp_path):
