@@ -3,7 +3,7 @@ ratio against the five-link seed's own method (benchmarks/lamat_baseline.py)
 run in the same process.  A report: the exit status is 0 regardless; the
 last line is "ALL TARGETS MET" or "TARGETS MISSED: ...".
 
-    cd /work/main && PYTHONPATH=. /work/venv/bin/python benchmarks/kinematics.py
+    python benchmarks/kinematics.py
 
 Options: --repeats N (default 5), --points N (default 1001).
 """

@@ -1,7 +1,7 @@
 """The five-link seed's own position solver, as a reference and a baseline.
 
 S. E. Lamat, "Studies and Simulation of Five Link Suspension Systems"
-(UTP, 2010), section 2.1 (/work/shared/seeds/lamat_five_link_suspension.txt):
+(UTP, 2010), section 2.1 (the seed paper of the project brief):
 for a prescribed height z_N of the wheel-carrier frame origin N, find the
 carrier's x_N, y_N and angles (alpha yaw, beta pitch, gamma roll) by
 minimising an objective F0 built from the rod-length constraints (eq. 5)

@@ -11,7 +11,7 @@ Measures, in one process:
      target ratio; the other ratios are printed for information.
 
 Prints the timings, the ratios and PASS/FAIL. Run:
-    /work/venv/bin/python benchmarks/modal.py
+    python benchmarks/modal.py
 """
 
 import statistics

@@ -1,6 +1,6 @@
 """Ride simulation on an ISO 8608 road: vehicle Diagram + road source + logger -> CSV.
 
-    /work/venv/bin/python diagrams/ride_response.py [MODEL] [--class C]
+    python diagrams/ride_response.py [MODEL] [--class C]
         [--speed 20] [--duration 5] [--linear] [--seed 0] [--out ride.csv]
 
 MODEL: shipped name (default kunchev_fig1) or parameter file. The full
