@@ -1,6 +1,6 @@
 """Kinematics-and-compliance (K&C) metrics as pure numpy formulas.
 
-Everything here follows the project conventions (docs/kinematics.md, "Metrics"):
+Everything here follows docs/conventions.md:
 
 * **Units**: SI only -- metres, radians, newtons, kilograms, hertz.
 * **Frame**: ISO 8855 vehicle axes, X forward, Y left, Z up.  All points and

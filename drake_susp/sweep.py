@@ -6,7 +6,7 @@ chassis fixed).  A rigid axle sweeps left/right wheel travel (parallel,
 opposite or single) or prescribed (heave, roll) at the axle centre.
 Every point is a Newton-converged loop closure; its residual is reported.
 Output columns carry their units in their names; angles follow ISO 8855 and
-SAE/ISO signs (see docs/kinematics.md).
+SAE/ISO signs (docs/conventions.md, docs/kinematics.md).
 """
 
 from dataclasses import dataclass, field
