@@ -31,7 +31,6 @@ from drake_susp.modal.params import (
 )
 from drake_susp.modal.plants import (
     COORDINATES,
-    MakeVehicle,
     MakeVehicleDiagram,
     MakeVehicleLayout,
     MakeVehiclePlant,
@@ -51,7 +50,6 @@ __all__ = [
     "MakeVehiclePlant",
     "MakeVehicleLayout",
     "MakeVehicleDiagram",
-    "MakeVehicle",
     "VehiclePlant",
     "COORDINATES",
     "load_vehicle_parameters",

@@ -53,14 +53,14 @@ the energies (T, Pi, R of eqs. 69-71 and 104-106) and marked "DERIVED" below:
     so we add 2mp(bf + Lmpf)^2 + 2mp(bb + Lmpb)^2 (DERIVED correction; it
     does not depend on H and is about 3.2 % of M(9,9) for the shipped car).
 
-Units: SI; rows/columns follow ``plants.COORDINATES`` (Fig. 5: seats appended).
+Units: SI; rows/columns follow ``params.paper_coordinates`` (Fig. 5: seats appended).
 """
 
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from drake_susp.modal.params import VehicleParameters
+from drake_susp.modal.params import paper_coordinates, seat_position
 
 __all__ = [
     "ClosedFormMatrices",
@@ -275,8 +275,7 @@ def _fig5(p, seats):
     n = 7 + len(seats)
     M, C, B = (s.grow(n) for s in _fig1(p))
     for i, s in enumerate(seats, start=1):
-        x = p["Ldf"] if s["row"] == "front" else -p["Ldb"]
-        y = s["bd"] if s["side"] == "left" else -s["bd"]
+        x, y = seat_position(p, s)
         m, J, k = s["md"], s["Jd"], 7 + i
         M.add(1, 1, m)
         M.add(1, 2, m * y)
@@ -415,19 +414,15 @@ def _quarter(p):
 def closed_form_matrices(params):
     """The paper's [M], [C], [B] for the scheme of ``params`` (paper order)."""
     p, scheme = params.values, params.scheme
-    from drake_susp.modal.plants import COORDINATES
-
+    coords = paper_coordinates(params)
     if scheme == "quarter_car":
         M, C, B = _quarter(p)
-        return ClosedFormMatrices(M, C, B, COORDINATES["quarter_car"])
+        return ClosedFormMatrices(M, C, B, coords)
     if scheme == "kunchev_fig5":
         mats = _fig5(p, params.seats)
-        coords = COORDINATES["kunchev_fig1"] + tuple(
-            f"zd{i}" for i in range(1, len(params.seats) + 1))
     else:
         mats = {"kunchev_fig1": _fig1, "kunchev_fig2": _fig2, "kunchev_fig3": _fig3,
                 "kunchev_fig4": _fig4, "kunchev_fig6": _fig6}[scheme](p)
-        coords = COORDINATES[scheme]
     M, C, B = (m.a.copy() for m in mats)
     return ClosedFormMatrices(M, C, B, coords)
 

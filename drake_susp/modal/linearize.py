@@ -23,12 +23,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
-from pydrake.multibody.tree import MultibodyForces_
+from pydrake.multibody.tree import MultibodyForces, MultibodyForces_
 from pydrake.systems.framework import OutputPortSelection
 from pydrake.systems.primitives import Linearize
 
 from drake_susp.errors import SuspensionDataError
-from drake_susp.modal.params import VehicleParameters, load_vehicle_parameters
+from drake_susp.modal.params import VehicleParameters, as_vehicle_parameters
 from drake_susp.modal.plants import (
     MakeVehicleDiagram,
     MakeVehiclePlant,
@@ -94,7 +94,6 @@ class LinearVehicleModel:
         A: state matrix (2n, 2n) of x = [q; v] from Drake Linearize [1/s, 1/s^2].
         B_road: input matrix (2n, 2 n_w): columns 0..n_w-1 road height
             [m] under each wheel, n_w..2n_w-1 road rate [m/s].
-        K_from_A: -M @ A[n:, :n] (for cross-checks; equals K).
         wheels: wheel names (FR, FL, RR, RL, or W for the quarter car).
         wheel_x: design x of each contact point [m] (front positive).
         equilibrium: the StaticEquilibrium.
@@ -110,7 +109,6 @@ class LinearVehicleModel:
     B: np.ndarray
     A: np.ndarray
     B_road: np.ndarray
-    K_from_A: np.ndarray
     wheels: tuple
     wheel_x: np.ndarray
     equilibrium: StaticEquilibrium
@@ -124,10 +122,6 @@ class LinearVehicleModel:
     @property
     def vehicle(self):
         return self.equilibrium.plant
-
-
-def _as_params(params):
-    return params if isinstance(params, VehicleParameters) else load_vehicle_parameters(params)
 
 
 def _gravity_generalized_force(vp, ctx):
@@ -156,7 +150,7 @@ def SolveStaticEquilibrium(params):
     residual, either of the preload solve or of the rebuilt plant, exceeds
     1e-9 of the largest generalized gravity load.
     """
-    params = _as_params(params)
+    params = as_vehicle_parameters(params)
     elastic = MakeVehiclePlant(params, gravity=False)
     ctx = elastic.plant.CreateDefaultContext()
     tau_g = _gravity_generalized_force(elastic, ctx)
@@ -233,11 +227,8 @@ def CalcGeneralizedForceJacobians(vp, with_gradient=True):
     """
     plant = vp.plant
     n = plant.num_positions()
-    K_arb = link_stiffness_matrix(vp)
     if not with_gradient:
         ctx = plant.CreateDefaultContext()
-        from pydrake.multibody.tree import MultibodyForces
-
         forces = MultibodyForces(plant)
         plant.CalcForceElementsContribution(ctx, forces)
         tau_id = plant.CalcInverseDynamics(ctx, np.zeros(n), forces)
@@ -251,13 +242,9 @@ def CalcGeneralizedForceJacobians(vp, with_gradient=True):
     tau_id = plant_ad.CalcInverseDynamics(ctx, vdot, forces)  # = C v - f
     grad = ExtractGradient(tau_id)
     f = -ExtractValue(tau_id).ravel()
-    K = grad[:, :n] + K_arb
+    K = grad[:, :n] + link_stiffness_matrix(vp)
     B = grad[:, n:]
     return f, K, B
-
-
-def _paper(vp, A):
-    return vp.drake_to_paper_matrix(A)
 
 
 def LinearizeVehicle(params):
@@ -270,7 +257,7 @@ def LinearizeVehicle(params):
     singular mass matrix or an unstable equilibrium (K has a negative
     eigenvalue relative to M).
     """
-    params = _as_params(params)
+    params = as_vehicle_parameters(params)
     timings = {}
     t0 = time.perf_counter()
     eq = SolveStaticEquilibrium(params)
@@ -280,11 +267,11 @@ def LinearizeVehicle(params):
 
     t0 = time.perf_counter()
     ctx = vp.plant.CreateDefaultContext()
-    M = _paper(vp, vp.plant.CalcMassMatrix(ctx))
+    M = vp.drake_to_paper_matrix(vp.plant.CalcMassMatrix(ctx))
     _, K_d, B_d = CalcGeneralizedForceJacobians(vp)
     _, Ke_d, Be_d = CalcGeneralizedForceJacobians(el)
     timings["autodiff_K_B"] = time.perf_counter() - t0
-    K = _paper(vp, K_d)
+    K = vp.drake_to_paper_matrix(K_d)
     _check_mass_matrix(params, vp.coordinates, M)
     _check_stability(params, vp.coordinates, M, 0.5 * (K + K.T))
 
@@ -300,15 +287,15 @@ def LinearizeVehicle(params):
     idx = np.concatenate([vp.q_index, n + vp.q_index])
     A = lin.A()[np.ix_(idx, idx)]
     B_road = lin.B()[idx, :]
-    K_el = _paper(el, Ke_d)
-    B = _paper(vp, B_d)
+    K_el = el.drake_to_paper_matrix(Ke_d)
+    B = vp.drake_to_paper_matrix(B_d)
     wheel_x = np.array([
         vp.layout.point(s.body_b, s.p_b)[0]
         for w in vp.layout.wheels for s in vp.layout.springs
         if s.kind == "tyre" and s.wheel == w])
     return LinearVehicleModel(
         coordinates=vp.coordinates, M=M, K=K, K_elastic=K_el, K_geometric=K - K_el, B=B, A=A,
-        B_road=B_road, K_from_A=-M @ A[n:, :n], wheels=vp.layout.wheels, wheel_x=wheel_x,
+        B_road=B_road, wheels=vp.layout.wheels, wheel_x=wheel_x,
         equilibrium=eq, params=params, timings=timings)
 
 
@@ -319,10 +306,10 @@ def _paper_M_K(params, with_K=True):
         vp = eq.plant
     else:
         vp = MakeVehiclePlant(params, gravity=False)
-    M = _paper(vp, vp.plant.CalcMassMatrix(vp.plant.CreateDefaultContext()))
+    M = vp.drake_to_paper_matrix(vp.plant.CalcMassMatrix(vp.plant.CreateDefaultContext()))
     if not with_K:
         return M, None
-    K = _paper(vp, CalcGeneralizedForceJacobians(vp)[1])
+    K = vp.drake_to_paper_matrix(CalcGeneralizedForceJacobians(vp)[1])
     return M, 0.5 * (K + K.T)
 
 

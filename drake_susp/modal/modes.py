@@ -34,7 +34,6 @@ from drake_susp.modal.closed_form import (
     paper_assumption_parameters,
 )
 from drake_susp.modal.linearize import LinearVehicleModel, LinearizeVehicle
-from drake_susp.modal.params import VehicleParameters, load_vehicle_parameters
 
 __all__ = [
     "ModalResult",
@@ -263,12 +262,7 @@ def ComputeModes(model, *, closed_form_check=True):
 
     Returns: ModalResult.
     """
-    if isinstance(model, LinearVehicleModel):
-        lm = model
-    else:
-        params = model if isinstance(model, VehicleParameters) else \
-            load_vehicle_parameters(model)
-        lm = LinearizeVehicle(params)
+    lm = model if isinstance(model, LinearVehicleModel) else LinearizeVehicle(model)
     params = lm.params
     n = lm.num_dof
     timings = dict(lm.timings)
@@ -282,10 +276,8 @@ def ComputeModes(model, *, closed_form_check=True):
 
     t0 = time.perf_counter()
     scale = np.sqrt(np.diag(lm.M))
-    for k in range(n):
-        j = int(np.argmax(np.abs(Phi[:, k]) * scale))
-        if Phi[j, k] < 0:
-            Phi[:, k] *= -1.0
+    dominant_index = np.argmax(np.abs(Phi) * scale[:, None], axis=0)
+    Phi *= np.where(Phi[dominant_index, np.arange(n)] < 0, -1.0, 1.0)
     f_n = np.sqrt(np.maximum(w2, 0.0)) / (2 * np.pi)
     f_el = np.sqrt(np.maximum(w2_el, 0.0)) / (2 * np.pi)
     f_d = np.abs(lam_m.imag) / (2 * np.pi)
@@ -294,7 +286,7 @@ def ComputeModes(model, *, closed_form_check=True):
     bj = _body_jacobians(lm.vehicle)
     shares = [modal_energy_shares(bj, Phi[:, k]) for k in range(n)]
     labels = [max(s, key=s.get) for s in shares]
-    dominant = [lm.coordinates[int(np.argmax(np.abs(Phi[:, k]) * scale))] for k in range(n)]
+    dominant = [lm.coordinates[int(j)] for j in dominant_index]
     timings["labelling"] = time.perf_counter() - t0
 
     cf = cf_actual = None

@@ -38,15 +38,18 @@ __all__ = [
     "vehicle_parameters_from_dict",
     "resolve_vehicle_file",
     "shipped_vehicle_names",
+    "as_vehicle_parameters",
+    "COORDINATES",
+    "paper_coordinates",
+    "seat_position",
 ]
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data" / "vehicles"
 
 # kind -> validation rule
-_POSITIVE = "positive"        # masses, inertias: > 0
+_POSITIVE = "positive"        # masses, inertias, radii, lines of action: > 0
 _NONNEG = "nonnegative"       # stiffness, damping, distances: >= 0
 _SIGNED = "signed"            # signed vertical coordinates
-_LENGTH_POS = "length>0"      # lines of action, radii: > 0
 
 # symbol -> (unit, rule, description)
 SYMBOLS = {
@@ -78,19 +81,19 @@ SYMBOLS = {
     "Lcb": ("m", _NONNEG, "rear arm pivot to spring/damper seat (Fig. 3: from centre plane)"),
     "Lsf": ("m", _NONNEG, "front arm pivot to anti-roll-bar link"),
     "Lsb": ("m", _NONNEG, "rear arm pivot to anti-roll-bar link (Fig. 3: from centre plane)"),
-    "Rkf": ("m", _LENGTH_POS, "front wheel (loaded) radius"),
-    "Rkb": ("m", _LENGTH_POS, "rear wheel (loaded) radius"),
+    "Rkf": ("m", _POSITIVE, "front wheel (loaded) radius"),
+    "Rkb": ("m", _POSITIVE, "rear wheel (loaded) radius"),
     "H": ("m", _SIGNED, "depth of the arm pivots (and arm CGs) below the sprung CG"),
-    "hcf": ("m", _LENGTH_POS, "front spring line of action length (model only)"),
-    "hcb": ("m", _LENGTH_POS, "rear spring line of action length (model only)"),
+    "hcf": ("m", _POSITIVE, "front spring line of action length (model only)"),
+    "hcb": ("m", _POSITIVE, "rear spring line of action length (model only)"),
     "crf": ("N/m", _NONNEG, "front main spring stiffness"),
     "crb": ("N/m", _NONNEG, "rear main spring stiffness"),
     "csf": ("N/m", _NONNEG, "front anti-roll bar equivalent link stiffness"),
     "csb": ("N/m", _NONNEG, "rear anti-roll bar equivalent link stiffness"),
     "cgz": ("N/m", _NONNEG, "tyre vertical stiffness"),
     "cgy": ("N/m", _NONNEG, "tyre lateral stiffness (Fig. 6)"),
-    "Lgz": ("m", _LENGTH_POS, "vertical tyre spring line of action length (model only)"),
-    "Lgy": ("m", _LENGTH_POS, "lateral tyre spring line of action length (model only)"),
+    "Lgz": ("m", _POSITIVE, "vertical tyre spring line of action length (model only)"),
+    "Lgy": ("m", _POSITIVE, "lateral tyre spring line of action length (model only)"),
     "betarf": ("N*s/m", _NONNEG, "front damper coefficient"),
     "betarb": ("N*s/m", _NONNEG, "rear damper coefficient"),
     "md": ("kg", _POSITIVE, "power unit mass (Fig. 4)"),
@@ -99,12 +102,12 @@ SYMBOLS = {
     "Ld": ("m", _SIGNED, "sprung CG to power unit CG along x, forward positive (Fig. 4)"),
     "ld": ("m", _NONNEG, "power unit CG to mounts along x (Fig. 4)"),
     "bd": ("m", _NONNEG, "power unit CG to mounts along y (Fig. 4)"),
-    "hde": ("m", _LENGTH_POS, "power unit mount line of action length (model only)"),
+    "hde": ("m", _POSITIVE, "power unit mount line of action length (model only)"),
     "cde": ("N/m", _NONNEG, "stiffness of one power unit mount (Fig. 4)"),
     "betade": ("N*s/m", _NONNEG, "damping of one power unit mount (Fig. 4)"),
     "Ldf": ("m", _NONNEG, "sprung CG to front seats along x (Fig. 5)"),
     "Ldb": ("m", _NONNEG, "sprung CG to rear seats along x (Fig. 5)"),
-    "hds": ("m", _LENGTH_POS, "seat spring line of action length (model only)"),
+    "hds": ("m", _POSITIVE, "seat spring line of action length (model only)"),
     "ct": ("N/m", _NONNEG, "rubber-metal bushing stiffness, radial and vertical (Fig. 6)"),
     # quarter car
     "m_s": ("kg", _POSITIVE, "quarter car sprung mass"),
@@ -113,8 +116,8 @@ SYMBOLS = {
     "c_s": ("N*s/m", _NONNEG, "quarter car suspension damper"),
     "k_t": ("N/m", _NONNEG, "quarter car tyre vertical stiffness"),
     "c_t": ("N*s/m", _NONNEG, "quarter car tyre damping"),
-    "L_s": ("m", _LENGTH_POS, "quarter car spring line of action length (model only)"),
-    "L_t": ("m", _LENGTH_POS, "quarter car tyre line of action length (model only)"),
+    "L_s": ("m", _POSITIVE, "quarter car spring line of action length (model only)"),
+    "L_t": ("m", _POSITIVE, "quarter car tyre line of action length (model only)"),
 }
 
 # Seat parameters (Fig. 5): symbol prefix + seat number (1, 2, 3, ...).
@@ -143,6 +146,18 @@ SCHEMES = {
     "kunchev_fig5": _BASE + _FRONT + _REAR_ARMS + ("Lkb", "Ldf", "Ldb", "hds"),
     "kunchev_fig6": _BASE + _FRONT + _REAR_ARMS + ("cgy", "ct", "Lgy"),
     "quarter_car": ("g", "m_s", "m_u", "k_s", "c_s", "k_t", "c_t", "L_s", "L_t"),
+}
+
+# scheme -> generalized coordinates in the paper's order (Fig. 5: those of
+# Fig. 1 followed by zd1..zdN, one per seat, see paper_coordinates)
+COORDINATES = {
+    "kunchev_fig1": ("z0", "phi0", "psi0", "phi1", "phi2", "psi3", "psi4"),
+    "kunchev_fig2": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "phi4"),
+    "kunchev_fig3": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "z3"),
+    "kunchev_fig4": ("z0", "phi0", "psi0", "phi1", "phi2", "psi3", "psi4", "zd", "phid", "psid"),
+    "kunchev_fig6": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "phi4", "y0", "theta0",
+                     "z1", "z2", "z3", "z4", "y1", "y2", "y3", "y4"),
+    "quarter_car": ("z_s", "z_u"),
 }
 
 _TOP_KEYS = {"scheme", "units", "base", "description", "sources", "parameters", "layout"}
@@ -186,6 +201,27 @@ class VehicleParameters:
         out.references = dict(self.references)
         out.description = self.description
         return out
+
+
+def as_vehicle_parameters(params):
+    """VehicleParameters as given, or loaded from a shipped name / file path."""
+    return params if isinstance(params, VehicleParameters) else load_vehicle_parameters(params)
+
+
+def paper_coordinates(params):
+    """Generalized coordinates of a VehicleParameters set, in the paper's order."""
+    if params.scheme == "kunchev_fig5":
+        return COORDINATES["kunchev_fig1"] + tuple(
+            f"zd{i}" for i in range(1, len(params.seats) + 1))
+    return COORDINATES[params.scheme]
+
+
+def seat_position(values, seat):
+    """(x, y) [m] of a Fig. 5 seat CG in body axes: x = Ldf (front row) or
+    -Ldb (rear row), y = +bd (left) or -bd (right)."""
+    x = values["Ldf"] if seat["row"] == "front" else -values["Ldb"]
+    y = seat["bd"] if seat["side"] == "left" else -seat["bd"]
+    return x, y
 
 
 def shipped_vehicle_names():
@@ -291,8 +327,6 @@ def _check_rule(source, key, value, rule):
         raise SuspensionDataError(source, key, f"must be > 0, got {value:g}")
     if rule == _NONNEG and value < 0.0:
         raise SuspensionDataError(source, key, f"must be >= 0, got {value:g}")
-    if rule == _LENGTH_POS and not value > 0.0:
-        raise SuspensionDataError(source, key, f"must be > 0, got {value:g}")
 
 
 def _used_by(scheme, key):

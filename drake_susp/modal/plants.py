@@ -62,7 +62,13 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain
 
 from drake_susp.errors import SuspensionDataError
-from drake_susp.modal.params import VehicleParameters, load_vehicle_parameters
+from drake_susp.modal.params import (
+    COORDINATES,
+    VehicleParameters,
+    as_vehicle_parameters,
+    paper_coordinates,
+    seat_position,
+)
 
 __all__ = [
     "VehicleLayout",
@@ -70,23 +76,11 @@ __all__ = [
     "MakeVehicleLayout",
     "MakeVehiclePlant",
     "MakeVehicleDiagram",
-    "MakeVehicle",
     "COORDINATES",
 ]
 
 WORLD = "world"
 X, Y, Z = np.eye(3)
-
-COORDINATES = {
-    "kunchev_fig1": ("z0", "phi0", "psi0", "phi1", "phi2", "psi3", "psi4"),
-    "kunchev_fig2": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "phi4"),
-    "kunchev_fig3": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "z3"),
-    "kunchev_fig4": ("z0", "phi0", "psi0", "phi1", "phi2", "psi3", "psi4", "zd", "phid", "psid"),
-    "kunchev_fig6": ("z0", "phi0", "psi0", "phi1", "phi2", "phi3", "phi4", "y0", "theta0",
-                     "z1", "z2", "z3", "z4", "y1", "y2", "y3", "y4"),
-    "quarter_car": ("z_s", "z_u"),
-}
-
 
 @dataclass
 class BodySpec:
@@ -151,7 +145,6 @@ class LinkSpec:
     body_2: str
     p_2: tuple
     stiffness: float                      # [N/m]
-    reference: str = "body"
 
 
 @dataclass
@@ -175,9 +168,6 @@ class VehicleLayout:
     links: list = field(default_factory=list)
     wheels: tuple = ()
     gravity: float = 9.80665
-
-    def body(self, name):
-        return next(b for b in self.bodies if b.name == name)
 
     def origin(self, name):
         """Design-pose world position of the body frame origin [m]."""
@@ -278,35 +268,27 @@ def _sprung_body(layout, v, lateral_yaw=False):
     _chain(layout, WORLD, "body", (0.0, 0.0, 0.0), dofs, spec)
 
 
-def _arb(layout, name, b1, p1, b2, p2, c):
-    layout.links.append(LinkSpec(name, b1, p1, b2, p2, c))
-
-
 def MakeVehicleLayout(params):
     """Build the VehicleLayout of a VehicleParameters set (no Drake objects)."""
     v = params.values
     scheme = params.scheme
     if scheme == "quarter_car":
         return _quarter_car_layout(v)
-    if scheme == "kunchev_fig5":
-        coords = COORDINATES["kunchev_fig1"] + tuple(
-            f"zd{i}" for i in range(1, len(params.seats) + 1))
-    else:
-        coords = COORDINATES[scheme]
-    layout = VehicleLayout(scheme, coords, wheels=("FR", "FL", "RR", "RL"), gravity=v["g"])
+    layout = VehicleLayout(scheme, paper_coordinates(params), wheels=("FR", "FL", "RR", "RL"),
+                           gravity=v["g"])
     _sprung_body(layout, v, lateral_yaw=scheme == "kunchev_fig6")
     bush = scheme == "kunchev_fig6"
     a1, l1 = _transverse_arm(layout, v, "front", -1, 1, bush)
     a2, l2 = _transverse_arm(layout, v, "front", +1, 2, bush)
-    _arb(layout, "arb_front", a1, l1, a2, l2, v["csf"])
+    layout.links.append(LinkSpec("arb_front", a1, l1, a2, l2, v["csf"]))
     if scheme in ("kunchev_fig1", "kunchev_fig4", "kunchev_fig5"):
         a3, l3 = _trailing_arm(layout, v, -1, 3)
         a4, l4 = _trailing_arm(layout, v, +1, 4)
-        _arb(layout, "arb_rear", a3, l3, a4, l4, v["csb"])
+        layout.links.append(LinkSpec("arb_rear", a3, l3, a4, l4, v["csb"]))
     elif scheme in ("kunchev_fig2", "kunchev_fig6"):
         a3, l3 = _transverse_arm(layout, v, "rear", -1, 3, bush)
         a4, l4 = _transverse_arm(layout, v, "rear", +1, 4, bush)
-        _arb(layout, "arb_rear", a3, l3, a4, l4, v["csb"])
+        layout.links.append(LinkSpec("arb_rear", a3, l3, a4, l4, v["csb"]))
     elif scheme == "kunchev_fig3":
         _beam_axle(layout, v)
     if scheme == "kunchev_fig4":
@@ -326,8 +308,8 @@ def _beam_axle(layout, v):
             f"spring_{wheel}", "spring", "body", (-v["Lb"], s * v["Lcb"], -v["H"] + v["hcb"]),
             "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"], param="crb"))
         _add_tyre(layout, v, "beam", (0.0, s * v["bkb"], -v["Rkb"]), wheel)
-    _arb(layout, "arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam", (0.0, v["Lsb"], 0.0),
-         v["csb"])
+    layout.links.append(LinkSpec("arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam",
+                                 (0.0, v["Lsb"], 0.0), v["csb"]))
 
 
 def _power_unit(layout, v):
@@ -347,8 +329,7 @@ def _power_unit(layout, v):
 
 def _seats(layout, v, seats):
     for i, seat in enumerate(seats, start=1):
-        x = v["Ldf"] if seat["row"] == "front" else -v["Ldb"]
-        y = seat["bd"] if seat["side"] == "left" else -seat["bd"]
+        x, y = seat_position(v, seat)
         name = f"seat{i}"
         spec = BodySpec(name, seat["md"], (seat["Jd"], seat["Jd"], seat["Jd"]), category="seat")
         _chain(layout, "body", name, (x, y, seat["Hd"]), [(f"zd{i}", "prismatic", tuple(-Z))],
@@ -410,11 +391,6 @@ class VehiclePlant:
     def num_dof(self):
         return len(self.layout.coordinates)
 
-    def paper_to_drake(self, q_paper):
-        q = np.zeros(self.plant.num_positions())
-        q[self.q_index] = q_paper
-        return q
-
     def drake_to_paper_matrix(self, A):
         """Reorder an (n, n) Drake-ordered matrix into the paper's order."""
         i = self.q_index
@@ -436,8 +412,7 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
 
     Returns: VehiclePlant (finalized).
     """
-    if not isinstance(params, VehicleParameters):
-        params = load_vehicle_parameters(params)
+    params = as_vehicle_parameters(params)
     layout = MakeVehicleLayout(params)
     preloads = dict(preloads or {})
     plant = MultibodyPlant(0.0)
@@ -527,7 +502,7 @@ def link_gradient(vp, context, link):
 
     The deflection is the body-z component of p1 - p2 measured in the body
     frame, so rigid motion of the whole vehicle does not deflect it."""
-    ref = vp.bodies[link.reference].body_frame()
+    ref = vp.bodies["body"].body_frame()
     J1 = point_jacobian(vp, context, link.body_1, link.p_1, ref, ref)
     J2 = point_jacobian(vp, context, link.body_2, link.p_2, ref, ref)
     return (J1 - J2)[2]
@@ -595,12 +570,3 @@ def MakeVehicleDiagram(vp):
     builder.ExportOutput(plant.get_state_output_port(), "state")
     return builder.Build(), plant
 
-
-def MakeVehicle(params):
-    """Convenience: parameters -> statically preloaded VehiclePlant.
-
-    Solves the static equilibrium (see linearize.SolveStaticEquilibrium) and
-    returns the plant whose design pose is the equilibrium under gravity."""
-    from drake_susp.modal.linearize import SolveStaticEquilibrium
-
-    return SolveStaticEquilibrium(params).plant

@@ -8,6 +8,7 @@ import json
 
 import numpy as np
 
+from drake_susp.modal.modes import ENERGY_CATEGORIES
 
 __all__ = [
     "modal_report_markdown",
@@ -183,8 +184,8 @@ def modal_result_json(result, ride=None):
     return out
 
 
-_COMPARE_CATEGORIES = ("bounce", "pitch", "roll", "lateral", "yaw", "front_hop",
-                       "front_tramp", "rear_hop", "rear_tramp", "power_unit", "seat")
+# the energy categories, less the quarter car's wheel_hop
+_COMPARE_CATEGORIES = tuple(c for c in ENERGY_CATEGORIES if c != "wheel_hop")
 
 
 def comparison_rows(results):

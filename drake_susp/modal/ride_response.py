@@ -38,6 +38,17 @@ __all__ = [
     "MakeRideSimulationDiagram",
 ]
 
+# Default ride_rms grid over the ISO 8608 band, log-spaced points per decade
+# (the RMS of the lightly damped Fig. 6 bushing modes converges to ~3e-4).
+_POINTS_PER_DECADE = 2000
+
+
+def _wheel_offsets(wheel_x):
+    """Distance [m] each contact point trails the foremost one; divided by
+    the speed V it is the delay with which the wheel sees the road."""
+    wheel_x = np.asarray(wheel_x, float)
+    return np.max(wheel_x) - wheel_x
+
 
 @dataclass
 class RoadInputModel:
@@ -75,11 +86,11 @@ class RoadInputModel:
         rate = set(range(nw, 2 * nw))
         if nw == 1:
             return [[0.0, 0.0]], [[0, 1]], rate
-        xmax = np.max(self.wheel_x)
+        delay = _wheel_offsets(self.wheel_x) / speed
         delays, inputs = [], []
         for side in ("L", "R"):
             ks = [k for k, w in enumerate(self.wheels) if w.endswith(side)]
-            tau = [(xmax - self.wheel_x[k]) / speed for k in ks]
+            tau = [float(delay[k]) for k in ks]
             delays.append(tau + tau)
             inputs.append(ks + [nw + k for k in ks])
         return delays, inputs, rate
@@ -138,10 +149,10 @@ def heave_transmissibility(rim, f_hz, speed=None):
     H = road_frf(rim, f_hz)
     jw = 2j * np.pi * np.asarray(f_hz, float).ravel()
     out = np.zeros(H.shape[:2], dtype=complex)
-    xmax = np.max(rim.wheel_x)
+    delay = np.zeros(rim.num_wheels) if speed is None else \
+        _wheel_offsets(rim.wheel_x) / float(speed)
     for k in range(rim.num_wheels):
-        tau = 0.0 if speed is None else (xmax - rim.wheel_x[k]) / float(speed)
-        out += H[:, :, k] * np.exp(-jw * tau)[:, None]
+        out += H[:, :, k] * np.exp(-jw * delay[k])[:, None]
     return out
 
 
@@ -165,9 +176,21 @@ class RideRms:
     response: object
 
 
+def _band_grid(speed):
+    """Log grid [Hz] over the ISO 8608 band at speed V: n_low V .. n_high V,
+    _POINTS_PER_DECADE per decade; the ends are moved inwards by 1e-12 so
+    that f / V stays inside the band after rounding."""
+    lo, hi = (n * speed for n in ISO8608_BAND)
+    num = int(np.ceil(_POINTS_PER_DECADE * np.log10(hi / lo))) + 1
+    return np.geomspace(lo * (1.0 + 1e-12), hi * (1.0 - 1e-12), num)
+
+
 def ride_rms(rim, road_class="C", speed=20.0, f_hz=None, track_coherence=None):
-    """RMS of every output and the Wk-weighted bounce acceleration."""
-    f = np.logspace(-1.0, 2.0, 3000) if f_hz is None else np.asarray(f_hz, float)
+    """RMS of every output and the Wk-weighted bounce acceleration.
+
+    ``f_hz``: integration grid [Hz]; default: the ISO 8608 band (road PSD
+    non-zero) at this speed, 2000 log-spaced points per decade."""
+    f = _band_grid(float(speed)) if f_hz is None else np.asarray(f_hz, float)
     delays, inputs, rate = rim.tracks(float(speed))
     names = list(rim.output_names)
     C, D = rim.C, rim.D
@@ -242,8 +265,8 @@ def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.primitives import LinearSystem, LogVectorOutput, Multiplexer
 
-    from drake_susp.modal.linearize import LinearizeVehicle, SolveStaticEquilibrium
-    from drake_susp.modal.plants import MakeVehicleDiagram
+    from drake_susp.modal.linearize import LinearizeVehicle
+    from drake_susp.modal.plants import MakeVehicleDiagram, MakeVehiclePlant
     from drake_susp.ride.iso8608 import random_road_profile
     from drake_susp.ride.road_source import RoadProfileSource
 
@@ -253,7 +276,7 @@ def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear
     left = random_road_profile(road_class, rng, n_terms=n_terms)
     right = left if coherence_same_road else random_road_profile(road_class, rng,
                                                                   n_terms=n_terms)
-    offsets = np.max(lm.wheel_x) - lm.wheel_x
+    offsets = _wheel_offsets(lm.wheel_x)
     profiles = [_FadedProfile(left if w.endswith("L") or w == "W" else right, off, ramp_m)
                 for w, off in zip(lm.wheels, offsets)]
     builder = DiagramBuilder()
@@ -267,7 +290,10 @@ def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear
         road_in, state_out = vehicle.get_input_port(), vehicle.get_output_port()
         q_index = np.arange(n)
     else:
-        vp = SolveStaticEquilibrium(lm.params).plant
+        # lm.vehicle is already built into the Diagram that LinearizeVehicle
+        # linearised, and a Drake system belongs to one Diagram only: rebuild
+        # the plant from the solved preloads (no second equilibrium solve).
+        vp = MakeVehiclePlant(lm.params, gravity=True, preloads=lm.equilibrium.preloads)
         sub, _ = MakeVehicleDiagram(vp)
         vehicle = builder.AddSystem(sub)
         road_in, state_out = vehicle.GetInputPort("road"), vehicle.GetOutputPort("state")
