@@ -16,6 +16,8 @@ from pydrake.multibody.tree import JacobianWrtVariable
 __all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure", "axes_rate"]
 
 _EYE = np.eye(3)
+#: Virtual points of an oriented PointSet: origin and unit axes of the body frame.
+AXIS_POINTS = ("_origin", "_ex", "_ey", "_ez")
 _KV = JacobianWrtVariable.kV
 
 
@@ -39,7 +41,10 @@ class Driver:
 
 
 class PointSet:
-    """Named points on one body, evaluated together."""
+    """Named points on one body, evaluated together.  An *oriented* set
+    also carries the body origin and unit-axis points ``_origin``, ``_ex``,
+    ``_ey``, ``_ez`` (consecutive), which give its rotation and angular
+    velocity."""
 
     def __init__(self, plant, body_name, on_change=None):
         self.on_change = on_change
@@ -48,8 +53,11 @@ class PointSet:
         self.names = []
         self._p = []
         self.index = {}
-        for i, e in enumerate(("_origin", "_ex", "_ey", "_ez")):
-            self.add(e, np.zeros(3) if i == 0 else _EYE[i - 1])
+
+    def add_axes(self):
+        if "_origin" not in self.index:
+            for i, e in enumerate(AXIS_POINTS):
+                self.add(e, np.zeros(3) if i == 0 else _EYE[i - 1])
 
     def add(self, name, p_B):
         if name in self.index:
@@ -78,10 +86,14 @@ class PointKinematics:
         self._offsets = None
         self._version = 0
 
-    def points(self, body_name):
+    def points(self, body_name, oriented=False):
+        """The PointSet of ``body_name`` (created on first use); with
+        ``oriented`` it also carries the axis points."""
         if body_name not in self.sets:
             self.sets[body_name] = PointSet(self.plant, body_name, self._invalidate)
             self._invalidate()
+        if oriented:
+            self.sets[body_name].add_axes()
         return self.sets[body_name]
 
     def _invalidate(self):
@@ -156,8 +168,8 @@ class LoopClosure:
             self.kin.points(b.body_B).add(f"{b.name}_Q", b.p_BQ)
             self._pairs.append((b.body_A, f"{b.name}_P", b.body_B, f"{b.name}_Q"))
         for d in self.drivers:
-            if d.kind in ("point_z", "roll"):
-                self.kin.points(d.body)
+            if d.kind in ("point_z", "roll", "length"):
+                self.kin.points(d.body, oriented=d.kind == "roll" or d.point in AXIS_POINTS)
             if d.kind in ("point_z", "length") and d.p_B is not None:
                 self.kin.points(d.body).add(d.point, d.p_B)
         self.n_constraints = 3 * len(self.balls)
@@ -234,6 +246,14 @@ class LoopClosure:
             if jacobians:
                 J[row] = (u / r[row]) @ KJ[3 * i:3 * i + 3]
         return r, J
+
+    def closure_rows(self, X):
+        """Closure-row values (3 per ball, P minus Q) of any per-point
+        quantity X (3 x K) stacked like ``kin.P``: positions give the
+        residual, bias accelerations the constraint bias."""
+        if getattr(self, "_layout", None) != self.kin.layout:
+            self._index()
+        return (X[:, self._iA] - X[:, self._iB]).T.ravel()
 
     def link_residuals(self, r):
         """Largest closure residual [m] of each link."""

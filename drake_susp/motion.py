@@ -15,7 +15,7 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from .linalg import lu_solve
-from .closure import axes_rate
+from .closure import AXIS_POINTS, axes_rate
 from .continuation import March
 from .position import SolveOptions
 from .travel import MakeTravelProblem
@@ -76,6 +76,7 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     tp = MakeTravelProblem(model, mode, options)
     closure, drivers, gains = tp.closure, tp.drivers, tp.gains
     kin = closure.kin
+    kin.points(model.guided, oriented=True)
     labels = []
     for body, pts in model.body_points.items():
         if body == "ground":
@@ -90,9 +91,8 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     world = plant.world_frame()
     g = model.guided
     cols = [kin.gid(b, n) for b, n in labels]
-    axes = [kin.gid(g, n) for n in ("_origin", "_ex", "_ey", "_ez")]
+    axes = [kin.gid(g, n) for n in AXIS_POINTS]
     driver_cols = [kin.gid(d.body, d.point) for d in drivers]
-    iA, iB = closure._iA, closure._iB
     N, K = len(samples), len(labels)
     out = {k: np.empty((N, K, 3)) for k in ("p", "v", "a")}
     omega, alpha = np.empty((N, 3)), np.empty((N, 3))
@@ -109,7 +109,7 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         bias = np.hstack([plant.CalcBiasTranslationalAcceleration(
             ctx, JacobianWrtVariable.kV, ps.frame, ps.P, world, world) for ps in kin.sets.values()])
         rhs_a = np.zeros(closure.n_rows)
-        rhs_a[:nc] = -(bias[:, iA] - bias[:, iB]).T.ravel()
+        rhs_a[:nc] = -closure.closure_rows(bias)
         rhs_a[nc:nc + nd] = gains * zdd[n] - bias[2, driver_cols]
         vdot = lu_solve(s.lu, rhs_a)
         P = kin.P

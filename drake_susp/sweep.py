@@ -15,7 +15,7 @@ import numpy as np
 
 from .linalg import lu_solve
 from . import metrics as km
-from .closure import Driver, axes_rate
+from .closure import AXIS_POINTS, Driver, axes_rate
 from .continuation import March
 from .position import SolveOptions
 from .travel import TRAVEL_MODES, MakeTravelProblem
@@ -89,6 +89,7 @@ class _Probe:
         spec = model.spec
         g = model.guided
         cp = model.carrier_points
+        kin.points(g, oriented=True)
         for w in spec.guided.wheels:
             kin.points(g).add(w.center_point, cp[w.center_point])
         gb = spec.guided
@@ -144,7 +145,7 @@ class _Probe:
         i0 = kin.gid(g, "_origin")
         R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
         out = {"R": R, "origin": pos(g, "_origin"),
-               "omega": axes_rate(R, [vel(g, n) for n in ("_origin", "_ex", "_ey", "_ez")])}
+               "omega": axes_rate(R, [vel(g, n) for n in AXIS_POINTS])}
         spec = self.model.spec
         for w in spec.guided.wheels:
             out[f"W_{w.side}"] = pos(g, w.center_point)
@@ -160,7 +161,7 @@ class _Probe:
         if "V_steer" in raw:
             w = spec.guided.wheels[0]
             out["omega_steer"] = axes_rate(R, [vel(g, n, "V_steer")
-                                            for n in ("_origin", "_ex", "_ey", "_ez")])
+                                            for n in AXIS_POINTS])
             out["vW_steer"] = vel(g, w.center_point, "V_steer")
         for name, bA, pA, bB, pB, kind in self.model.springs:
             u = pos(bB, f"{name}_end") - pA
