@@ -15,7 +15,7 @@ import sys
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from drake_susp.errors import SimulationDivergedError
+from drake_susp.errors import SimulationDivergedError, run_reporting_errors
 from drake_susp.fileio import atomic_output
 from drake_susp.modal.ride_response import MakeRideSimulationDiagram
 from drake_susp.progress import ProgressBar
@@ -34,11 +34,7 @@ def main(argv=None):
     ap.add_argument("--linear", action="store_true")
     ap.add_argument("--out", default="ride_response.csv")
     a = ap.parse_args(argv)
-    try:
-        return run(a)
-    except (ValueError, RuntimeError, OSError) as exc:
-        print(f"ride_response: error: {exc}", file=sys.stderr)
-        return 2
+    return run_reporting_errors("ride_response", run, a)
 
 
 def run(a):

@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from .errors import AssemblyError, SimulationDivergedError, SuspensionDataError
+from .errors import run_reporting_errors
 from .fileio import staged_outputs
 
 __all__ = ["main", "parse_range"]
@@ -208,14 +208,7 @@ def main(argv=None):
     logging.getLogger("drake").setLevel(logging.WARNING)   # quiet Meshcat's banner
     argv = sys.argv[1:] if argv is None else list(argv)
     args = _parser().parse_args(_join_range_options(argv))
-    try:
-        return args.func(args) or 0
-    except (SuspensionDataError, AssemblyError, SimulationDivergedError, ValueError,
-            RuntimeError, OSError, KeyError) as exc:
-        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-        # One line: Drake's own messages can span several.
-        print(f"drake-susp: error: {' '.join(str(msg).split())}", file=sys.stderr)
-        return 2
+    return run_reporting_errors("drake-susp", args.func, args)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,10 @@ Every error subclasses a builtin so that callers can catch it generically,
 and carries one message naming the file, the field (or link) and the reason.
 """
 
+import sys
+
 __all__ = [
+    "run_reporting_errors",
     "SuspensionDataError",
     "AssemblyError",
     "SingularConfigurationError",
@@ -39,3 +42,19 @@ class SingularConfigurationError(AssemblyError):
 
 class SimulationDivergedError(RuntimeError):
     """A time simulation produced non-finite or runaway states."""
+
+
+#: What a command line turns into "one message, exit status 2".
+USER_ERRORS = (ValueError, RuntimeError, OSError, KeyError)
+
+
+def run_reporting_errors(prog, func, *args):
+    """Call ``func(*args)``; on a user-facing error print one line
+    ``prog: error: message`` on stderr (no traceback) and return 2."""
+    try:
+        return func(*args) or 0
+    except USER_ERRORS as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        # One line: Drake's own messages can span several.
+        print(f"{prog}: error: {' '.join(str(msg).split())}", file=sys.stderr)
+        return 2

@@ -150,6 +150,19 @@ def test_macpherson_scrub_and_trail_by_hand(sweeps):
     assert scrub > 20 and trail > 10
 
 
+def _contact_points(model, geo, qs):
+    """Contact points [m] recomputed from the carrier pose of each q (a route
+    independent of the sweep's own columns)."""
+    w = model.spec.guided.wheels[0]
+    ctx = model.plant.CreateDefaultContext()
+    out = []
+    for q in qs:
+        X = geo.body_pose(model, ctx, q, model.guided)
+        W = X[:3, :3] @ model.carrier_points[w.center_point] + X[:3, 3]
+        out.append(geo.contact_point(W, X[:3, :3] @ w.spin_axis, w.loaded_radius))
+    return np.array(out)
+
+
 @pytest.mark.parametrize("name", ["macpherson_405", "five_link", "five_link_lamat_variant"])
 def test_half_track_change_from_contact_point(models, sweeps, geo, name):
     """half_track_change = sigma*(C_y - C_y(design)) with C = W + t d
@@ -157,14 +170,7 @@ def test_half_track_change_from_contact_point(models, sweeps, geo, name):
     travel-0 row; and non-trivial elsewhere."""
     model = models[name]
     res = sweeps(name)
-    w = model.spec.guided.wheels[0]
-    ctx = model.plant.CreateDefaultContext()
-    C = []
-    for q in res.q:
-        X = geo.body_pose(model, ctx, q, model.guided)
-        W = X[:3, :3] @ model.carrier_points[w.center_point] + X[:3, 3]
-        C.append(geo.contact_point(W, X[:3, :3] @ w.spin_axis, w.loaded_radius))
-    C = np.array(C)
+    C = _contact_points(model, geo, res.q)
     i = _mid(res.columns["travel_mm"])
     col = res.columns["half_track_change_mm"]
     assert abs(col[i]) <= 1e-9
@@ -229,14 +235,7 @@ def test_roll_centre_symmetric_formula(models, sweeps, geo, name):
     model = models[name]
     res = sweeps(name)
     w = model.spec.guided.wheels[0]
-    ctx = model.plant.CreateDefaultContext()
-    half_track = []
-    for q in res.q:
-        X = geo.body_pose(model, ctx, q, model.guided)
-        W = X[:3, :3] @ model.carrier_points[w.center_point] + X[:3, 3]
-        C = geo.contact_point(W, X[:3, :3] @ w.spin_axis, w.loaded_radius)
-        half_track.append(w.sigma * C[1] * 1e3)
-    t2 = np.array(half_track)
+    t2 = w.sigma * _contact_points(model, geo, res.q)[:, 1] * 1e3
     c = res.columns
     y_ic, z_ic = w.sigma * c["fvic_y_mm"], c["fvic_z_mm"]
     h = t2 * z_ic / (t2 - y_ic)

@@ -21,7 +21,7 @@ import json
 import sys
 from pathlib import Path
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.errors import SuspensionDataError, run_reporting_errors
 from drake_susp.fileio import staged_outputs
 
 __all__ = ["add_modal_parser", "run_modal", "main"]
@@ -143,11 +143,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="drake-susp modal")
     _add_arguments(parser)
     args = parser.parse_args(argv)
-    try:
-        return run_modal(args)
-    except (ValueError, RuntimeError, OSError) as exc:
-        print(f"drake-susp modal: {' '.join(str(exc).split())}", file=sys.stderr)
-        return 2
+    return run_reporting_errors("drake-susp modal", run_modal, args)
 
 
 if __name__ == "__main__":
