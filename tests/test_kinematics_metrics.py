@@ -174,7 +174,7 @@ def test_half_track_change_from_contact_point(models, sweeps, geo, name):
     i = _mid(res.columns["travel_mm"])
     col = res.columns["half_track_change_mm"]
     assert abs(col[i]) <= 1e-9
-    np.testing.assert_allclose(col, w.sigma * (C[:, 1] - C[i, 1]) * 1e3, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(col, model.spec.guided.wheels[0].sigma * (C[:, 1] - C[i, 1]) * 1e3, rtol=0, atol=1e-9)
     assert np.abs(col).max() > 1.0
 
 
