@@ -116,7 +116,7 @@ class _Probe:
         """Raw state at a converged pose: all point positions P (3 x K) and
         their velocities per unit sweep parameter V (K x 3)."""
         kin = self.closure.kin
-        out = {"q": pt.q.copy(), "P": kin.P.copy(), "V": (kin.J @ pt.tangent).reshape(-1, 3),
+        out = {"q": pt.q.copy(), "P": kin.P, "V": (kin.J @ pt.tangent).reshape(-1, 3),
                "residual": float(np.max(np.abs(pt.r[:self.closure.n_constraints]))),
                "iterations": pt.iterations, "rcond": pt.rcond}
         if self.rack_rhs is not None:
