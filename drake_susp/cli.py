@@ -48,18 +48,23 @@ def _cmd_kinematics(args):
     _check_suffix(args.plot, (".png", ".svg", ".pdf", ".jpg"), "--plot")
     _check_suffix(args.html, (".html", ".htm"), "--html")
     model = MakeSuspensionModel(args.model)
+    heave = 0.0
     if args.roll is not None:
         if args.travel is not None or args.mode is not None:
             raise ValueError("--roll prescribes roll at constant heave; do not combine it "
                              "with --travel or --mode")
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
+        heave = args.heave * 1e-3
+    elif args.heave:
+        raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
+                         "use --mode heave --travel ...")
     else:
         mode = args.mode or "parallel"
         values = parse_range(args.travel or _DEFAULT_TRAVEL) * 1e-3
     t0 = time.perf_counter()
     bar = ProgressBar(f"{model.spec.name} {mode}", enabled=not args.quiet and len(values) > 2000)
     result = RunKinematicSweep(model, values, mode, progress=bar,
-                               poses=args.html is not None)
+                               poses=args.html is not None, heave=heave)
     elapsed = time.perf_counter() - t0
     with staged_outputs(args.csv, args.plot, args.html) as tmp:
         _write_kinematics_outputs(args, model, mode, result, tmp)
@@ -86,7 +91,8 @@ def _write_kinematics_outputs(args, model, mode, result, tmp):
         title = f"{model.spec.name} ({mode})"
         if model.spec.template == "rigid_axle":
             plot_axle_figure(result.columns, tmp[args.plot], title=title,
-                             x="roll_deg" if mode in ("roll", "opposite") else "left_travel_mm")
+                             x={"roll": "roll_deg", "opposite": "roll_deg",
+                                "heave": "heave_mm"}.get(mode, "left_travel_mm"))
         else:
             plot_kc_panels(result.columns, tmp[args.plot], title=title)
     if args.html:
@@ -155,8 +161,11 @@ def _parser():
                    help=f"wheel travel start:stop:step [mm] (default {_DEFAULT_TRAVEL})")
     k.add_argument("--roll", default=None,
                    help="axle only: roll start:stop:step [deg] at constant heave")
-    k.add_argument("--mode", default=None, choices=["parallel", "opposite", "single"],
-                   help="axle: how the two wheels follow the travel (default parallel)")
+    k.add_argument("--mode", default=None, choices=["parallel", "opposite", "single", "heave"],
+                   help="axle: how the two wheels follow the travel, or 'heave' of the "
+                        "axle centre at zero roll (default parallel)")
+    k.add_argument("--heave", type=float, default=0.0,
+                   help="axle, with --roll: axle-centre height above design [mm]")
     k.add_argument("--csv", help="write the K&C table here")
     k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
     k.add_argument("--html", help="write a standalone Meshcat animation here")

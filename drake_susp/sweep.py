@@ -16,7 +16,7 @@ import numpy as np
 from .linalg import lu_solve
 from . import metrics as km
 from .closure import AXIS_POINTS, Driver, axes_rate
-from .continuation import March
+from .continuation import March, _point
 from .position import SolveOptions
 from .travel import TRAVEL_MODES, MakeTravelProblem
 
@@ -48,22 +48,29 @@ class KinematicSweepResult:
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
-                      poses=True):
+                      poses=True, heave=0.0):
     """Sweep ``model`` (a SuspensionModel) over ``values``.
 
-    ``values``: wheel travel [m] (modes parallel/opposite/single) or roll
-    phi_X [rad] (mode 'roll', axle only, heave held at the design value).
-    Returns a :class:`KinematicSweepResult`."""
+    ``values``: wheel travel [m] (modes parallel/opposite/single), axle
+    roll phi_X [rad] (mode 'roll', at the axle-centre height ``heave`` [m]
+    above design) or axle-centre heave [m] at zero roll (mode 'heave').
+    Returns a :class:`KinematicSweepResult`; displacements are measured
+    from the design pose."""
     spec = model.spec
     axle = spec.template == "rigid_axle"
-    tp = MakeTravelProblem(model, mode, options)
+    if heave and mode != "roll":
+        raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+    q_start = _heaved_pose(model, heave, options) if heave else None
+    tp = MakeTravelProblem(model, mode, options, q_start)
     closure = tp.closure
     probe = _Probe(model, closure)
     scale = _DEG if mode == "roll" else 1e3
     values = np.asarray(values, float)
-    # Sample 0 is the design pose: the reference of every displacement.
     samples = March(closure, tp.q0, np.concatenate([[0.0], values]), tp.targets_of,
                     tp.dtargets, options, tp.describe, progress, capture=probe.capture)
+    # Sample 0 is the design pose: the reference of every displacement.
+    samples[0] = _capture_at(probe, closure, model.Assemble(options)[0], tp.dtargets) \
+        if heave else samples[0]
     raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
     columns = {("roll_deg" if mode == "roll" else "travel_mm"): values * scale}
     named = probe.view(raw)
@@ -76,6 +83,20 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     return KinematicSweepResult(spec.name, mode, "roll_deg" if mode == "roll" else "travel_mm",
                                 columns, raw["q"], body_poses,
                                 float(np.max(raw["residual"])), tp.report, raw["iterations"])
+
+
+def _heaved_pose(model, heave, options):
+    """The axle raised by ``heave`` [m] at zero roll (continuation)."""
+    tp = MakeTravelProblem(model, "heave", options)
+    return March(tp.closure, tp.q0, [heave], tp.targets_of, tp.dtargets, options,
+                 tp.describe)[0].q
+
+
+def _capture_at(probe, closure, q, dtargets):
+    """Probe sample at the consistent pose ``q``."""
+    closure.set_positions(q)
+    r, J = closure.evaluate()
+    return probe.capture(_point(closure, 0.0, q, r, J, 0, dtargets))
 
 
 class _Probe:

@@ -11,8 +11,9 @@ from .closure import Driver
 __all__ = ["TRAVEL_MODES", "TravelProblem", "MakeTravelProblem"]
 
 #: parallel: every wheel +s; opposite: left +s, right -s; single: left +s,
-#: right held; roll: axle roll phi_X = s at constant axle-centre height.
-TRAVEL_MODES = ("parallel", "opposite", "single", "roll")
+#: right held; roll: axle roll phi_X = s at constant axle-centre height;
+#: heave: axle-centre height +s at zero roll.
+TRAVEL_MODES = ("parallel", "opposite", "single", "roll", "heave")
 _GAINS = {"parallel": [1.0, 1.0], "opposite": [1.0, -1.0], "single": [1.0, 0.0]}
 _DEG = 180.0 / np.pi
 
@@ -52,12 +53,12 @@ def _drivers(model, mode):
     g = model.guided
     wheels = model.spec.guided.wheels
     cp = model.carrier_points
-    if mode == "roll":
+    if mode in ("roll", "heave"):
         if len(wheels) < 2:
-            raise ValueError(f"mode 'roll' applies to a rigid axle; '{model.spec.name}' is "
+            raise ValueError(f"mode '{mode}' applies to a rigid axle; '{model.spec.name}' is "
                              "an independent corner")
         return [Driver("heave", "point_z", g, "_origin"), Driver("roll", "roll", g)], \
-            np.array([0.0, 1.0])
+            np.array([0.0, 1.0] if mode == "roll" else [1.0, 0.0])
     if len(wheels) == 1:
         if mode == "opposite":
             raise ValueError(f"mode 'opposite' needs two wheels on one guided body; "
@@ -70,10 +71,14 @@ def _drivers(model, mode):
                    p_B=tuple(cp[w.center_point])) for w in by_side], np.array(_GAINS[mode])
 
 
-def MakeTravelProblem(model, mode, options):
-    """Assemble ``model`` and set up the travel problem of ``mode``."""
+def MakeTravelProblem(model, mode, options, q_start=None):
+    """Assemble ``model`` and set up the travel problem of ``mode``.  The
+    parameter is 0 at the assembled design pose, or at ``q_start`` (a
+    consistent pose, e.g. an axle already heaved) if given."""
     drivers, gains = _drivers(model, mode)
     q0, report = model.Assemble(options)
+    if q_start is not None:
+        q0 = np.asarray(q_start, float)
     closure = model.MakeClosure(drivers)
     closure.set_positions(q0)
     r0, _ = closure.evaluate()

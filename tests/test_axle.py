@@ -131,3 +131,42 @@ def test_roll_steer_coefficient_is_dphiZ_dphiX(sweeps, mode):
     assert np.all(g <= 1e-12)
     assert abs(g[len(g) // 2]) < 1e-9
     assert g[0] < -0.05 and g[-1] < -0.05
+
+
+def test_heave_sweep_equals_parallel_wheel_travel(models):
+    """At zero roll both wheel centres sit at the axle-centre height
+    (they lie on the axle's lateral line), so prescribing the axle-centre
+    heave and prescribing equal wheel travel are two routes to the same
+    poses."""
+    import numpy as np
+    from drake_susp import RunKinematicSweep
+    model = models["axle_2s1c"]
+    s = np.linspace(-0.08, 0.08, 17)
+    heave = RunKinematicSweep(model, s, "heave", poses=False).columns
+    par = RunKinematicSweep(model, s, "parallel", poses=False).columns
+    for k in ("dX_P_mm", "dY_P_mm", "phi_Y_deg", "phi_Z_deg", "heave_mm", "left_travel_mm",
+              "right_travel_mm"):
+        np.testing.assert_allclose(heave[k], par[k], atol=1e-9, err_msg=k)
+    np.testing.assert_allclose(heave["roll_deg"], 0.0, atol=1e-12)
+
+
+def test_roll_at_a_heaved_ride_height(models):
+    """Prescribed (heave, roll): the axle centre stays at the prescribed
+    height at every roll, the curves keep the mirror symmetry, and at zero
+    roll the pose is the one the heave sweep reaches (two routes)."""
+    import numpy as np
+    from drake_susp import RunKinematicSweep
+    model = models["axle_2s1c"]
+    H = 0.04
+    phi = np.radians(np.linspace(-6, 6, 13))
+    c = RunKinematicSweep(model, phi, "roll", heave=H, poses=False).columns
+    np.testing.assert_allclose(c["heave_mm"], 40.0, atol=1e-9)
+    np.testing.assert_allclose(c["phi_Z_deg"], -c["phi_Z_deg"][::-1], atol=1e-9)
+    np.testing.assert_allclose(c["dY_P_mm"], -c["dY_P_mm"][::-1], atol=1e-9)
+    np.testing.assert_allclose(c["phi_Y_deg"], c["phi_Y_deg"][::-1], atol=1e-9)
+    h = RunKinematicSweep(model, np.array([H]), "heave", poses=False).columns
+    for k in ("dX_P_mm", "phi_Y_deg", "left_travel_mm"):
+        assert abs(c[k][6] - h[k][0]) < 1e-9, k
+    # the heaved curves differ from the design-height ones
+    c0 = RunKinematicSweep(model, phi, "roll", poses=False).columns
+    assert np.max(np.abs(c["phi_Z_deg"] - c0["phi_Z_deg"])) > 0.05
