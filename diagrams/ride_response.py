@@ -15,13 +15,11 @@ import sys
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from drake_susp.errors import SimulationDivergedError, run_reporting_errors
+from drake_susp.errors import run_reporting_errors
 from drake_susp.fileio import atomic_output
 from drake_susp.modal.ride_response import MakeRideSimulationDiagram
 from drake_susp.progress import ProgressBar
-
-#: Simulated time is advanced in this many chunks (progress and divergence checks).
-_CHUNKS = 50
+from drake_susp.simulate import AdvanceWithChecks
 
 
 def main(argv=None):
@@ -47,14 +45,8 @@ def run(a):
     simulator = Simulator(sim.diagram)
     simulator.get_mutable_integrator().set_target_accuracy(1e-6)
     ctx = simulator.get_context()
-    bar = ProgressBar(f"{a.model} class {a.road_class} at {a.speed:g} m/s")
-    for k in range(1, _CHUNKS + 1):
-        simulator.AdvanceTo(a.duration * k / _CHUNKS)
-        x = ctx.get_continuous_state_vector().CopyToVector()
-        if not np.all(np.isfinite(x)) or np.max(np.abs(x)) > 1e3:
-            raise SimulationDivergedError(f"{a.model}: field 'state': the simulation diverged "
-                                          f"at t = {ctx.get_time():.3f} s")
-        bar(k, _CHUNKS)
+    AdvanceWithChecks(simulator, a.duration, a.model,
+                      progress=ProgressBar(f"{a.model} class {a.road_class} at {a.speed:g} m/s"))
     slog = sim.state_logger.FindLog(ctx)
     rlog = sim.road_logger.FindLog(ctx)
     t = slog.sample_times()
