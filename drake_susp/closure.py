@@ -179,8 +179,12 @@ class LoopClosure:
 
     # -- configuration ---------------------------------------------------
     def step(self, q, dv):
-        """q + N(q) dv (the exact map for rpy joints to first order)."""
-        self.plant.SetPositions(self.context, q)
+        """q + N(q) dv (the exact map for rpy joints to first order).  N is
+        taken at the context's positions, set to q unless q is the array
+        last given to set_positions (N only steers Newton; the residual
+        decides convergence)."""
+        if q is not getattr(self, "_q", None):
+            self.plant.SetPositions(self.context, q)
         return q + self.plant.MapVelocityToQDot(self.context, dv)
 
     # -- evaluation ------------------------------------------------------

@@ -2,7 +2,7 @@
 calls; the scipy.linalg wrappers cost several times the factorisation)."""
 
 import numpy as np
-from scipy.linalg.lapack import dgecon, dgetrf, dgetrs
+from scipy.linalg.lapack import dgecon, dgetrf, dgetrs, dlange
 
 __all__ = ["lu_factor", "lu_solve", "lu_rcond"]
 
@@ -24,4 +24,4 @@ def lu_solve(factors, b):
 
 def lu_rcond(factors, J):
     """Reciprocal condition number of J (1-norm LAPACK estimate)."""
-    return dgecon(factors[0], np.abs(J).sum(axis=0).max())[0]
+    return dgecon(factors[0], dlange("1", J))[0]

@@ -105,7 +105,7 @@ def SolvePose(closure, q_guess, targets, options=SolveOptions(), lu=None):
         chord = it == 0 and lu is not None
         r, J = closure.evaluate(jacobians=not chord)
         r[nc:] -= targets
-        err = np.max(np.abs(r))
+        err = np.abs(r).max()
         if err < options.tolerance and not chord:
             return q, r, J, it
         if not np.isfinite(err) or (it > 3 and err > 0.5 * last) or it == options.max_iterations:

@@ -138,7 +138,7 @@ class _Probe:
         their velocities per unit sweep parameter V (K x 3)."""
         kin = self.closure.kin
         out = {"q": pt.q.copy(), "P": kin.P, "V": (kin.J @ pt.tangent).reshape(-1, 3),
-               "residual": float(np.max(np.abs(pt.r[:self.closure.n_constraints]))),
+               "residual": float(np.abs(pt.r[:self.closure.n_constraints]).max()),
                "iterations": pt.iterations, "rcond": pt.rcond}
         if self.rack_rhs is not None:
             out["V_steer"] = (kin.J @ self._steer_tangent(pt)).reshape(-1, 3)
