@@ -9,6 +9,7 @@ Output columns carry their units in their names; angles follow ISO 8855 and
 SAE/ISO signs (docs/conventions.md, docs/kinematics.md).
 """
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -226,10 +227,11 @@ class SpringLengthRow:
                       anchor=tuple(pA))
 
     def evaluate_row(self, kin):
+        """d(length)/dv at the pose held in ``kin`` (after an update)."""
         name, bA, pA, bB, pB, kind = self.spring
         i = kin.gid(bB, f"{name}_end")
         u = kin.P[:, i] - pA
-        return (u / np.linalg.norm(u)) @ kin.J[3 * i:3 * i + 3]
+        return np.dot(u, kin.J[3 * i:3 * i + 3]) / math.sqrt(np.dot(u, u))
 
 
 def _corner_columns(raw, spec, model):
