@@ -94,7 +94,7 @@ def _write_kinematics_outputs(args, model, mode, result, tmp):
                              x={"roll": "roll_deg", "opposite": "roll_deg",
                                 "heave": "heave_mm"}.get(mode, "left_travel_mm"))
         else:
-            plot_kc_panels(result.columns, tmp[args.plot], title=title)
+            plot_kc_panels(result.columns, tmp[args.plot], title=title, x=result.parameter)
     if args.html:
         from .animation import WriteSweepAnimationHtml
         ground = {n: p for n, p in model.body_points["ground"].items()}
@@ -161,9 +161,11 @@ def _parser():
                    help=f"wheel travel start:stop:step [mm] (default {_DEFAULT_TRAVEL})")
     k.add_argument("--roll", default=None,
                    help="axle only: roll start:stop:step [deg] at constant heave")
-    k.add_argument("--mode", default=None, choices=["parallel", "opposite", "single", "heave"],
+    k.add_argument("--mode", default=None,
+                   choices=["parallel", "opposite", "single", "heave", "steer"],
                    help="axle: how the two wheels follow the travel, or 'heave' of the "
-                        "axle centre at zero roll (default parallel)")
+                        "axle centre at zero roll; corner: 'steer' makes --travel the "
+                        "steering-rack travel at design ride height (default parallel)")
     k.add_argument("--heave", type=float, default=0.0,
                    help="axle, with --roll: axle-centre height above design [mm]")
     k.add_argument("--csv", help="write the K&C table here")

@@ -63,6 +63,7 @@ _AXIS_LABELS = {
     "right_travel_mm": "Right wheel travel [mm] (bump +)",
     "heave_mm": "Heave [mm] (bump +)",
     "roll_deg": r"Roll $\varphi_X$ [deg]",
+    "rack_travel_mm": "Rack travel [mm] (left +)",
 }
 
 

@@ -24,6 +24,8 @@ from .travel import TRAVEL_MODES, MakeTravelProblem
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
 SWEEP_MODES = TRAVEL_MODES
+#: The parameter column of each sweep mode (default travel_mm).
+_PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
 
 
@@ -36,7 +38,7 @@ class KinematicSweepResult:
     name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
-    parameter name (``travel_mm`` or ``roll_deg``)."""
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
     model: str
     mode: str
     parameter: str
@@ -73,15 +75,16 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     samples[0] = _capture_at(probe, closure, model.Assemble(options)[0], tp.dtargets) \
         if heave else samples[0]
     raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
-    columns = {("roll_deg" if mode == "roll" else "travel_mm"): values * scale}
+    parameter = _PARAMETER.get(mode, "travel_mm")
+    columns = {parameter: values * scale}
     named = probe.view(raw)
     derived = _axle_columns(named, spec.guided.wheels) if axle else \
-        _corner_columns(named, spec, model)
+        _corner_columns(named, spec, model, steer=mode == "steer")
     columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
     raw = {k: v[1:] for k, v in raw.items()}
     columns["residual_m"] = raw["residual"]
     body_poses = probe.body_poses(raw["q"]) if poses else {}
-    return KinematicSweepResult(spec.name, mode, "roll_deg" if mode == "roll" else "travel_mm",
+    return KinematicSweepResult(spec.name, mode, parameter,
                                 columns, raw["q"], body_poses,
                                 float(np.max(raw["residual"])), tp.report, raw["iterations"])
 
@@ -234,7 +237,10 @@ class SpringLengthRow:
         return np.dot(u, kin.J[3 * i:3 * i + 3]) / math.sqrt(np.dot(u, u))
 
 
-def _corner_columns(raw, spec, model):
+def _corner_columns(raw, spec, model, steer=False):
+    """K&C columns of an independent corner.  In a steer sweep the tangent
+    is per unit rack travel: the travel gradients, motion ratios and instant
+    centres are replaced by the steer gradients."""
     w = spec.guided.wheels[0]
     sigma = w.sigma
     a_B = w.spin_axis          # guided body is world-aligned at design
@@ -250,8 +256,14 @@ def _corner_columns(raw, spec, model):
     cols = {}
     cols["camber_deg"] = km.camber(a) * _DEG
     cols["toe_deg"] = km.toe(a, sigma) * _DEG
-    cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
-    cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+    if steer:
+        h = km.heading(a, sigma)
+        cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
+        cols["toe_per_rack_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+        cols["camber_per_rack_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+    else:
+        cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+        cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
     e = L = de = None
     gb = spec.guided
     if gb.kingpin:
@@ -272,7 +284,7 @@ def _corner_columns(raw, spec, model):
         cols["scrub_radius_mm"] = km.scrub_radius(C, G, a) * 1e3
         cols["trail_mm"] = km.mechanical_trail(G, C, a, sigma) * 1e3
         cols["kingpin_offset_mm"] = km.kingpin_offset_at_wheel_centre(W, L, e, a) * 1e3
-        if de is not None:
+        if de is not None and not steer:
             cols["caster_gain_deg_per_mm"] = km.caster_rate(e, de) * _DEG * 1e-3
     dW = W - W[i0]
     cols["dx_wc_mm"] = dW[:, 0] * 1e3
@@ -285,8 +297,12 @@ def _corner_columns(raw, spec, model):
     kinds = [s[5] for s in model.springs]
     for name, bA, pA, bB, pB, kind in model.springs:
         cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
-        label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
-        cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
+        if not steer:
+            label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
+            cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
+    cols["jacobian_rcond"] = raw["rcond"]
+    if steer:
+        return cols
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
@@ -294,7 +310,6 @@ def _corner_columns(raw, spec, model):
     cols["svic_x_mm"] = svic[:, 0] * 1e3
     cols["svic_z_mm"] = (svic[:, 2] - z_g) * 1e3
     cols["roll_centre_height_mm"] = km.roll_centre_height(C, fvic, z_g) * 1e3
-    cols["jacobian_rcond"] = raw["rcond"]
     return cols
 
 

@@ -12,8 +12,9 @@ __all__ = ["TRAVEL_MODES", "TravelProblem", "MakeTravelProblem"]
 
 #: parallel: every wheel +s; opposite: left +s, right -s; single: left +s,
 #: right held; roll: axle roll phi_X = s at constant axle-centre height;
-#: heave: axle-centre height +s at zero roll.
-TRAVEL_MODES = ("parallel", "opposite", "single", "roll", "heave")
+#: heave: axle-centre height +s at zero roll; steer: steering-rack travel +s
+#: with the wheel centre held at its design height.
+TRAVEL_MODES = ("parallel", "opposite", "single", "roll", "heave", "steer")
 _GAINS = {"parallel": [1.0, 1.0], "opposite": [1.0, -1.0], "single": [1.0, 0.0]}
 _DEG = 180.0 / np.pi
 
@@ -23,9 +24,10 @@ class TravelProblem:
     """A loop closure with its drivers and targets.
 
     ``targets_of(p)`` gives the targets of the driver and lock rows for
-    parameter p (m of travel, or rad of roll); ``dtargets`` is the
-    derivative of the full right-hand side [0; gains; 0] with respect to
-    p; ``q0`` and ``report`` are the assembled design pose."""
+    parameter p (m of travel or rack travel, or rad of roll); ``dtargets``
+    is the derivative of the full right-hand side [0; gains; lock_gains]
+    with respect to p; ``q0`` and ``report`` are the assembled design
+    pose."""
     model: object
     mode: str
     closure: object
@@ -36,14 +38,17 @@ class TravelProblem:
     report: object
     base: np.ndarray
     locks: np.ndarray
+    lock_gains: np.ndarray = None
 
     def targets_of(self, p):
-        return np.concatenate([self.base + self.gains * p, self.locks])
+        return np.concatenate([self.base + self.gains * p, self.locks + self.lock_gains * p])
 
     def describe(self, p):
         """'travel +12.000 mm' / 'roll +1.000 deg' for messages."""
         if self.mode == "roll":
             return f"roll {p * _DEG:+.3f} deg"
+        if self.mode == "steer":
+            return f"rack travel {p * 1e3:+.3f} mm"
         return f"travel {p * 1e3:+.3f} mm"
 
 
@@ -59,6 +64,13 @@ def _drivers(model, mode):
                              "an independent corner")
         return [Driver("heave", "point_z", g, "_origin"), Driver("roll", "roll", g)], \
             np.array([0.0, 1.0] if mode == "roll" else [1.0, 0.0])
+    if mode == "steer":
+        if len(wheels) != 1 or model.rack_index is None:
+            raise ValueError(f"mode 'steer' needs a steerable independent corner (a tie rod "
+                             f"with steer: true); '{model.spec.name}' has none")
+        w = wheels[0]
+        return [Driver("travel", "point_z", g, w.center_point, p_B=tuple(cp[w.center_point]))], \
+            np.array([0.0])
     if len(wheels) == 1:
         if mode == "opposite":
             raise ValueError(f"mode 'opposite' needs two wheels on one guided body; "
@@ -83,6 +95,7 @@ def MakeTravelProblem(model, mode, options, q_start=None):
     closure.set_positions(q0)
     r0, _ = closure.evaluate()
     nc, nd = closure.n_constraints, len(drivers)
-    dtargets = np.concatenate([np.zeros(nc), gains, np.zeros(model.n_locked)])
+    lock_gains = np.full(model.n_locked, 1.0 if mode == "steer" else 0.0)
+    dtargets = np.concatenate([np.zeros(nc), gains, lock_gains])
     return TravelProblem(model, mode, closure, drivers, gains, dtargets, q0, report,
-                         r0[nc:nc + nd].copy(), r0[nc + nd:].copy())
+                         r0[nc:nc + nd].copy(), r0[nc + nd:].copy(), lock_gains)

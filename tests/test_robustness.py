@@ -132,3 +132,33 @@ def test_multilink_steer_axis_from_finite_differences():
     sweep = RunKinematicSweep(model, np.array([0.0]), poses=False).columns
     assert abs(np.degrees(km.caster(e)) - sweep["caster_deg"][0]) < 1e-5
     assert abs(np.degrees(km.kingpin_inclination(e, 1.0)) - sweep["kpi_deg"][0]) < 1e-5
+
+
+@pytest.mark.parametrize("name", ["macpherson_405", "five_link"])
+def test_steer_sweep_moves_the_tie_rod_end_with_the_rack(name):
+    """Steer sweep: the tie rod's inner end follows the rack by exactly the
+    prescribed travel, its length is kept, the wheel centre stays at its
+    design height; the steer gradient is the derivative of the toe curve."""
+    model = MakeSuspensionModel(name)
+    p = np.linspace(-0.03, 0.03, 61)
+    res = RunKinematicSweep(model, p, "steer")
+    c = res.columns
+    np.testing.assert_allclose(c["rack_travel_mm"], p * 1e3)
+    np.testing.assert_allclose(c["dz_wc_mm"], 0.0, atol=1e-9)
+    spec = model.spec
+    tie = next(l for l in spec.links if l.steer)
+    B0, B1 = spec.point(tie.chassis[0]), spec.point(tie.guided[0])
+    length = np.linalg.norm(B1 - B0)
+    X = res.body_poses[model.guided]
+    B1_now = np.einsum("nij,j->ni", X[:, :3, :3], model.carrier_points[tie.guided[0]]) \
+        + X[:, :3, 3]
+    B0_now = B0 + p[:, None] * spec.rack_direction
+    np.testing.assert_allclose(np.linalg.norm(B1_now - B0_now, axis=1), length, atol=1e-9)
+    rate = np.gradient(c["toe_deg"], c["rack_travel_mm"])
+    np.testing.assert_allclose(c["toe_per_rack_deg_per_mm"][2:-2], rate[2:-2], atol=2e-4)
+    assert np.ptp(c["steer_angle_deg"]) > 5.0           # the wheel really steers
+
+
+def test_steer_sweep_needs_a_steerable_corner():
+    with pytest.raises(ValueError, match="steer"):
+        RunKinematicSweep(MakeSuspensionModel("axle_2s1c"), np.array([0.01]), "steer")
