@@ -17,6 +17,8 @@ from .fileio import staged_outputs
 __all__ = ["main", "parse_range"]
 
 _DEFAULT_TRAVEL = "-80:80:1"
+#: Largest number of sweep or motion samples a command accepts.
+_MAX_POINTS = 1_000_001
 
 
 def parse_range(text, what="travel"):
@@ -34,8 +36,11 @@ def parse_range(text, what="travel"):
         raise ValueError(f"--{what} '{text}': expected start:stop:step with stop >= start "
                          "and step > 0")
     a, b, h = nums
-    n = int(np.floor((b - a) / h + 1e-9)) + 1
-    if n > 1_000_001:
+    span = (b - a) / h
+    if not np.isfinite(span) or span > _MAX_POINTS:
+        raise ValueError(f"--{what} '{text}': more than {_MAX_POINTS} points")
+    n = int(np.floor(span + 1e-9)) + 1
+    if n > _MAX_POINTS:
         raise ValueError(f"--{what} '{text}': {n} points is too many")
     return a + h * np.arange(n)
 
@@ -54,6 +59,8 @@ def _cmd_kinematics(args):
             raise ValueError("--roll prescribes roll at constant heave; do not combine it "
                              "with --travel or --mode")
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
+        if not np.isfinite(args.heave):
+            raise ValueError(f"--heave {args.heave}: expected a finite number [mm]")
         heave = args.heave * 1e-3
     elif args.heave:
         raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
@@ -61,12 +68,14 @@ def _cmd_kinematics(args):
     else:
         mode = args.mode or "parallel"
         values = parse_range(args.travel or _DEFAULT_TRAVEL) * 1e-3
-    t0 = time.perf_counter()
-    bar = ProgressBar(f"{model.spec.name} {mode}", enabled=not args.quiet and len(values) > 2000)
-    result = RunKinematicSweep(model, values, mode, progress=bar,
-                               poses=args.html is not None, heave=heave)
-    elapsed = time.perf_counter() - t0
+    # Stage the outputs first: a bad path fails before a long sweep.
     with staged_outputs(args.csv, args.plot, args.html) as tmp:
+        t0 = time.perf_counter()
+        bar = ProgressBar(f"{model.spec.name} {mode}",
+                          enabled=not args.quiet and len(values) > 2000)
+        result = RunKinematicSweep(model, values, mode, progress=bar,
+                                   poses=args.html is not None, heave=heave)
+        elapsed = time.perf_counter() - t0
         _write_kinematics_outputs(args, model, mode, result, tmp)
     rep = result.assembly
     print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
@@ -128,6 +137,8 @@ def _cmd_motion(args):
     if not (np.isfinite([args.duration, args.dt, args.amplitude, args.omega]).all()
             and args.duration > 0 and args.dt > 0):
         raise ValueError("--duration and --dt must be positive and every number finite")
+    if args.duration / args.dt > _MAX_POINTS:
+        raise ValueError(f"--duration/--dt gives more than {_MAX_POINTS} samples")
     t = np.arange(0.0, args.duration + 1e-12, args.dt)
     z, zd, zdd = sinusoidal_travel(t, args.amplitude * 1e-3, args.omega)
     res = RunMotionAnalysis(model, t, z, zd, zdd, mode=args.mode)

@@ -2,9 +2,10 @@
 
 Points are grouped by body so that one ``CalcPointsPositions`` and one
 ``CalcJacobianTranslationalVelocity`` call per body serve a whole Newton
-iteration.  Each body also carries three virtual points (origin + unit axes
-of its frame), from which the orientation, the spin axis and the angular
-velocity follow exactly (rigid-body kinematics), with no further calls.
+iteration.  An *oriented* body (the guided body) also carries four virtual
+points (its frame origin and the tips of its unit axes), from which its
+orientation, spin axis and angular velocity follow exactly (rigid-body
+kinematics), with no further calls.
 All Jacobians are with respect to the generalized velocities v.
 """
 
@@ -12,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
+
+from .errors import SingularConfigurationError
 
 __all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure", "axes_rate"]
 
@@ -185,7 +188,12 @@ class LoopClosure:
         decides convergence)."""
         if q is not getattr(self, "_q", None):
             self.plant.SetPositions(self.context, q)
-        return q + self.plant.MapVelocityToQDot(self.context, dv)
+        try:
+            return q + self.plant.MapVelocityToQDot(self.context, dv)
+        except RuntimeError as exc:          # e.g. an rpy joint at pitch +-90 deg
+            raise SingularConfigurationError(
+                f"a floating joint reached its coordinate singularity "
+                f"({' '.join(str(exc).split())[:120]})") from None
 
     # -- evaluation ------------------------------------------------------
     def _index(self):

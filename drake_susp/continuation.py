@@ -116,7 +116,12 @@ def _explain_failure(closure, point, p_target, targets_of, describe):
     """Raise the AssemblyError (or SingularConfigurationError) that says
     which link fails, at which parameter and by how much: the closure miss
     of the least-squares pose at the requested ``p_target``."""
-    q, r = LeastSquaresPose(closure, point.q, targets_of(p_target))
+    try:
+        q, r = LeastSquaresPose(closure, point.q, targets_of(p_target))
+    except SingularConfigurationError as exc:
+        raise SingularConfigurationError(
+            f"{exc} on the way to {describe(p_target)} (reachable up to "
+            f"{describe(point.param)})", travel=point.param, residual=None) from None
     nc = closure.n_constraints
     links = closure.link_residuals(r)
     worst = max(links, key=links.get) if links else None

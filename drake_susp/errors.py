@@ -44,8 +44,9 @@ class SimulationDivergedError(RuntimeError):
     """A time simulation produced non-finite or runaway states."""
 
 
-#: What a command line turns into "one message, exit status 2".
-USER_ERRORS = (ValueError, RuntimeError, OSError, KeyError)
+#: What a command line turns into "one message, exit status 2" (Drake
+#: reports bad models as RuntimeError).
+USER_ERRORS = (ValueError, RuntimeError, OSError)
 
 
 def run_reporting_errors(prog, func, *args):
@@ -54,7 +55,6 @@ def run_reporting_errors(prog, func, *args):
     try:
         return func(*args) or 0
     except USER_ERRORS as exc:
-        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         # One line: Drake's own messages can span several.
-        print(f"{prog}: error: {' '.join(str(msg).split())}", file=sys.stderr)
+        print(f"{prog}: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2

@@ -30,34 +30,66 @@ def write_text_atomic(path, text):
 def staged_outputs(*paths):
     """All-or-nothing output of several files.
 
-    Yields a dict final path -> temporary path (same directory and suffix,
-    so writers that infer the format from the suffix work).  Write each
-    output to its temporary path; the temporaries replace the final paths
-    only if the block completes, so a failure leaves every existing file
-    untouched and no new file behind.  ``None`` paths are skipped."""
-    temps = {}
+    Yields a dict final path (as given, or normalised) -> temporary path
+    (same directory and suffix, so writers that infer the format from the
+    suffix work).  Write each output to its temporary path; the
+    temporaries replace the final paths only if the block completes, so a
+    failure leaves every existing file untouched, and no new file or
+    directory behind.  Existing files keep their mode; a write-protected
+    file or a path named twice is refused up front.  ``None`` paths are
+    skipped.  (The final renames are atomic one by one, not as a group.)"""
+    temps, keys, made = {}, {}, []
+    ok = False
     try:
-        for p in paths:
-            if p is None:
+        for given in paths:
+            if given is None:
                 continue
-            p = Path(p)
+            p = Path(given)
+            if p.resolve() in {t.resolve() for t in temps}:
+                raise OSError(f"cannot write {p}: the same file is named twice")
             if p.is_dir():
                 raise OSError(f"cannot write {p}: is a directory")
+            if p.exists() and not os.access(p, os.W_OK):
+                raise OSError(f"cannot write {p}: the file is write-protected")
             try:
-                p.parent.mkdir(parents=True, exist_ok=True)
+                made.extend(_make_parents(p.parent))
                 fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=p.suffix or ".tmp",
                                            dir=str(p.parent))
             except OSError as exc:
                 raise OSError(f"cannot write {p}: {exc.strerror}") from None
             os.close(fd)
             temps[p] = Path(tmp)
-        yield {str(k): v for k, v in temps.items()}
+            keys[str(given)] = keys[str(p)] = Path(tmp)
+        yield keys
         umask = os.umask(0)
         os.umask(umask)
         for final, tmp in temps.items():
-            os.chmod(tmp, 0o666 & ~umask)
+            # keep an existing file's mode; a new one gets the usual mode
+            mode = final.stat().st_mode & 0o7777 if final.exists() else 0o666 & ~umask
+            os.chmod(tmp, mode)
             os.replace(tmp, final)
+        ok = True
     finally:
         for tmp in temps.values():
             if tmp.exists():
                 tmp.unlink()
+        if not ok:
+            for d in reversed(made):          # directories this call created
+                try:
+                    d.rmdir()
+                except OSError:
+                    pass
+
+
+def _make_parents(directory):
+    """Create ``directory`` and missing parents; return those created,
+    outermost first."""
+    missing = []
+    d = Path(directory)
+    while not d.exists():
+        missing.append(d)
+        d = d.parent
+    created = list(reversed(missing))      # outermost first
+    for m in created:
+        m.mkdir()
+    return created

@@ -76,7 +76,8 @@ class SuspensionModel:
                     f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
                     f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
             self._assembled, self._assembled_key = (q, report), key
-        return self._assembled
+        q, report = self._assembled
+        return q.copy(), report
 
     def describe(self):
         """Bodies, joints, constraints and DOF as a JSON-ready dict."""

@@ -67,9 +67,9 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     along the travel history z(t) [m] with rates zd [m/s] and zdd [m/s^2].
     For a rigid axle ``mode`` sets how the two wheels follow z (parallel,
     opposite, single).  Returns a :class:`MotionResult`."""
-    if mode == "roll":
-        raise ValueError("motion analysis takes wheel travel; use mode parallel, "
-                         "opposite or single")
+    if mode not in ("parallel", "opposite", "single"):
+        raise ValueError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
+                         "parallel, opposite, single")
     t, z, zd, zdd = (np.asarray(a, float) for a in (t, z, zd, zdd))
     if not all(np.all(np.isfinite(a)) for a in (t, z, zd, zdd)):
         raise ValueError("the travel history contains non-finite values")

@@ -63,6 +63,8 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":
         raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+    if heave:
+        MakeTravelProblem(model, "roll", options)        # refuse a non-axle before heaving
     q_start = _heaved_pose(model, heave, options) if heave else None
     tp = MakeTravelProblem(model, mode, options, q_start)
     closure = tp.closure
@@ -159,7 +161,10 @@ class _Probe:
         i = self.travel_row
         c = self.locked_spring.evaluate_row(self.closure.kin) - pt.J[i]
         w = lu_solve(pt.lu, self._unit_travel)
-        return y - w * (c @ y) / (1.0 + c @ w)
+        denom = 1.0 + c @ w
+        if abs(denom) < 1e-10 * (1.0 + abs(c @ w)):   # spring length not independent
+            return np.full_like(y, np.nan)
+        return y - w * (c @ y) / denom
 
     def view(self, raw):
         """Named per-sample vectors from the stacked raw arrays."""

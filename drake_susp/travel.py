@@ -49,6 +49,8 @@ class TravelProblem:
             return f"roll {p * _DEG:+.3f} deg"
         if self.mode == "steer":
             return f"rack travel {p * 1e3:+.3f} mm"
+        if self.mode == "heave":
+            return f"heave {p * 1e3:+.3f} mm"
         return f"travel {p * 1e3:+.3f} mm"
 
 

@@ -153,7 +153,8 @@ def test_heave_sweep_equals_parallel_wheel_travel(models):
 def test_roll_at_a_heaved_ride_height(models):
     """Prescribed (heave, roll): the axle centre stays at the prescribed
     height at every roll, the curves keep the mirror symmetry, and at zero
-    roll the pose is the one the heave sweep reaches (two routes)."""
+    roll the pose is the one equal wheel travel H reaches (a different set of
+    drivers: two routes)."""
     import numpy as np
     from drake_susp import RunKinematicSweep
     model = models["axle_2s1c"]
@@ -164,7 +165,7 @@ def test_roll_at_a_heaved_ride_height(models):
     np.testing.assert_allclose(c["phi_Z_deg"], -c["phi_Z_deg"][::-1], atol=1e-9)
     np.testing.assert_allclose(c["dY_P_mm"], -c["dY_P_mm"][::-1], atol=1e-9)
     np.testing.assert_allclose(c["phi_Y_deg"], c["phi_Y_deg"][::-1], atol=1e-9)
-    h = RunKinematicSweep(model, np.array([H]), "heave", poses=False).columns
+    h = RunKinematicSweep(model, np.array([H]), "parallel", poses=False).columns
     for k in ("dX_P_mm", "phi_Y_deg", "left_travel_mm"):
         assert abs(c[k][6] - h[k][0]) < 1e-9, k
     # the heaved curves differ from the design-height ones

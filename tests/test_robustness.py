@@ -162,3 +162,43 @@ def test_steer_sweep_moves_the_tie_rod_end_with_the_rack(name):
 def test_steer_sweep_needs_a_steerable_corner():
     with pytest.raises(ValueError, match="steer"):
         RunKinematicSweep(MakeSuspensionModel("axle_2s1c"), np.array([0.01]), "steer")
+
+
+def test_staged_outputs_refuse_a_path_named_twice(tmp_path):
+    from drake_susp.fileio import staged_outputs
+    with pytest.raises(OSError, match="twice"):
+        with staged_outputs(tmp_path / "a.csv", tmp_path / "sub" / ".." / "a.csv"):
+            pass
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_staged_outputs_refuse_a_write_protected_file(tmp_path):
+    import os
+    from drake_susp.fileio import staged_outputs
+    ro = tmp_path / "ro.csv"
+    ro.write_text("keep\n")
+    ro.chmod(0o444)
+    if os.access(ro, os.W_OK):            # root ignores permissions
+        pytest.skip("running as a user who can write read-only files")
+    with pytest.raises(OSError, match="write-protected"):
+        with staged_outputs(ro):
+            pass
+    assert ro.read_text() == "keep\n"
+
+
+def test_staged_outputs_transactions(tmp_path, monkeypatch):
+    import os
+    from drake_susp.fileio import staged_outputs
+    deep = tmp_path / "new" / "deeper" / "x.csv"
+    with pytest.raises(RuntimeError):
+        with staged_outputs(deep) as tmp:
+            tmp[str(deep)].write_text("partial")
+            raise RuntimeError("fail mid-way")
+    assert list(tmp_path.iterdir()) == []            # no file, no new directory
+    keep = tmp_path / "keep.csv"
+    keep.write_text("old")
+    keep.chmod(0o640)
+    monkeypatch.chdir(tmp_path)
+    with staged_outputs("./keep.csv") as tmp:
+        tmp["./keep.csv"].write_text("new")
+    assert keep.read_text() == "new" and (keep.stat().st_mode & 0o777) == 0o640
