@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from .errors import run_reporting_errors
-from .fileio import staged_outputs
+from .fileio import IMAGE_SUFFIXES, check_suffix, staged_outputs
 
 __all__ = ["main", "parse_range"]
 
@@ -50,8 +50,8 @@ def _cmd_kinematics(args):
     from .progress import ProgressBar
     from .sweep import RunKinematicSweep
 
-    _check_suffix(args.plot, (".png", ".svg", ".pdf", ".jpg"), "--plot")
-    _check_suffix(args.html, (".html", ".htm"), "--html")
+    check_suffix(args.plot, IMAGE_SUFFIXES, "--plot")
+    check_suffix(args.html, (".html", ".htm"), "--html")
     model = MakeSuspensionModel(args.model)
     heave = 0.0
     if args.roll is not None:
@@ -83,11 +83,6 @@ def _cmd_kinematics(args):
           f"design residual {rep.design_residual_m:.2e} m, "
           f"{elapsed / len(values) * 1e3:.3f} ms/point")
     return 0
-
-
-def _check_suffix(path, allowed, option):
-    if path is not None and not str(path).lower().endswith(allowed):
-        raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
 
 
 def _write_kinematics_outputs(args, model, mode, result, tmp):

@@ -9,6 +9,7 @@ kinematics), with no further calls.
 All Jacobians are with respect to the generalized velocities v.
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,7 +17,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 
 from .errors import SingularConfigurationError
 
-__all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure", "axes_rate"]
+__all__ = ["PointSet", "PointKinematics", "Driver", "LoopClosure", "axes_rate", "line_length"]
 
 _EYE = np.eye(3)
 #: Virtual points of an oriented PointSet: origin and unit axes of the body frame.
@@ -141,6 +142,14 @@ class PointKinematics:
 
 
 
+def line_length(kin, i, anchor, jacobian=True):
+    """Distance [m] from the world point ``anchor`` to stacked point ``i``
+    of ``kin`` and, with ``jacobian``, its gradient w.r.t. v (a row)."""
+    u = kin.P[:, i] - anchor
+    length = math.sqrt(np.dot(u, u))
+    return length, (np.dot(u, kin.J[3 * i:3 * i + 3]) / length if jacobian else None)
+
+
 def axes_rate(R, d):
     """Rigid-body rate from the rates of a body's origin and unit-axis
     points: w = 1/2 sum_k r_k x (d_k - d_0), with r_k the columns of R.
@@ -253,10 +262,9 @@ class LoopClosure:
         for row, iq in self._joint:
             r[row] = self._q[iq]
         for row, i, anchor in self._length:
-            u = P[:, i] - anchor
-            r[row] = np.linalg.norm(u)
+            r[row], grad = line_length(kin, i, anchor, jacobians)
             if jacobians:
-                J[row] = (u / r[row]) @ KJ[3 * i:3 * i + 3]
+                J[row] = grad
         return r, J
 
     def closure_rows(self, X):

@@ -5,7 +5,11 @@ import os
 import tempfile
 from pathlib import Path
 
-__all__ = ["atomic_output", "write_text_atomic", "staged_outputs"]
+__all__ = ["atomic_output", "write_text_atomic", "staged_outputs", "check_suffix",
+           "IMAGE_SUFFIXES"]
+
+#: File endings matplotlib writes for our figures.
+IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg")
 
 
 @contextlib.contextmanager
@@ -93,3 +97,10 @@ def _make_parents(directory):
     for m in created:
         m.mkdir()
     return created
+
+
+def check_suffix(path, allowed, option):
+    """Refuse an output ``path`` (given with command-line ``option``) whose
+    ending is not in ``allowed``; ``None`` passes."""
+    if path is not None and not str(path).lower().endswith(allowed):
+        raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")

@@ -9,17 +9,16 @@ Output columns carry their units in their names; angles follow ISO 8855 and
 SAE/ISO signs (docs/conventions.md, docs/kinematics.md).
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .linalg import lu_solve
 from . import metrics as km
-from .closure import AXIS_POINTS, Driver, axes_rate
+from .closure import AXIS_POINTS, Driver, axes_rate, line_length
 from .continuation import March, _point
 from .position import SolveOptions
-from .travel import TRAVEL_MODES, MakeTravelProblem
+from .travel import TRAVEL_MODES, MakeTravelProblem, check_mode
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
@@ -64,7 +63,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     if heave and mode != "roll":
         raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
     if heave:
-        MakeTravelProblem(model, "roll", options)        # refuse a non-axle before heaving
+        check_mode(model, "roll")                        # refuse a non-axle before heaving
     q_start = _heaved_pose(model, heave, options) if heave else None
     tp = MakeTravelProblem(model, mode, options, q_start)
     closure = tp.closure
@@ -237,9 +236,7 @@ class SpringLengthRow:
     def evaluate_row(self, kin):
         """d(length)/dv at the pose held in ``kin`` (after an update)."""
         name, bA, pA, bB, pB, kind = self.spring
-        i = kin.gid(bB, f"{name}_end")
-        u = kin.P[:, i] - pA
-        return np.dot(u, kin.J[3 * i:3 * i + 3]) / math.sqrt(np.dot(u, u))
+        return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
 
 
 def _corner_columns(raw, spec, model, steer=False):

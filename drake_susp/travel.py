@@ -8,7 +8,7 @@ import numpy as np
 
 from .closure import Driver
 
-__all__ = ["TRAVEL_MODES", "TravelProblem", "MakeTravelProblem"]
+__all__ = ["TRAVEL_MODES", "TravelProblem", "MakeTravelProblem", "check_mode"]
 
 #: parallel: every wheel +s; opposite: left +s, right -s; single: left +s,
 #: right held; roll: axle roll phi_X = s at constant axle-centre height;
@@ -83,6 +83,11 @@ def _drivers(model, mode):
     by_side = sorted(wheels, key=lambda w: -w.sigma)       # left first
     return [Driver(f"travel_{w.side}", "point_z", g, w.center_point,
                    p_B=tuple(cp[w.center_point])) for w in by_side], np.array(_GAINS[mode])
+
+
+def check_mode(model, mode):
+    """Raise ValueError if ``mode`` does not apply to ``model``."""
+    _drivers(model, mode)
 
 
 def MakeTravelProblem(model, mode, options, q_start=None):

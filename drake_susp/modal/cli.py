@@ -22,7 +22,7 @@ import sys
 from pathlib import Path
 
 from drake_susp.errors import SuspensionDataError, run_reporting_errors
-from drake_susp.fileio import staged_outputs
+from drake_susp.fileio import IMAGE_SUFFIXES, check_suffix, staged_outputs
 
 __all__ = ["add_modal_parser", "run_modal", "main"]
 
@@ -53,15 +53,12 @@ def _add_arguments(p):
 
 
 _SUFFIXES = {"report": (".md", ".markdown", ".txt"), "json": (".json",),
-             "plot": (".png", ".svg", ".pdf", ".jpg"), "frf": (".png", ".svg", ".pdf", ".jpg")}
+             "plot": IMAGE_SUFFIXES, "frf": IMAGE_SUFFIXES}
 
 
 def _check_arguments(args):
     for opt, allowed in _SUFFIXES.items():
-        path = getattr(args, opt, None)
-        if path is not None and not str(path).lower().endswith(allowed):
-            raise SuspensionDataError("command line", f"--{opt}",
-                                      f"{path}: expected a file ending in {', '.join(allowed)}")
+        check_suffix(getattr(args, opt, None), allowed, f"--{opt}")
     if not args.speed > 0 or args.speed == float("inf"):
         raise SuspensionDataError("command line", "--speed",
                                   f"must be a finite speed > 0 m/s, got {args.speed}")
