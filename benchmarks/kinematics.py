@@ -20,8 +20,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from benchmarks.lamat_baseline import lamat_f0_sweep  # noqa: E402
-from drake_susp.model import MakeSuspensionModel       # noqa: E402
-from drake_susp.sweep import RunKinematicSweep          # noqa: E402
+from drake_susp.suspension.model import MakeSuspensionModel       # noqa: E402
+from drake_susp.kinematics.sweep import RunKinematicSweep          # noqa: E402
 
 #: ms per point, for a 1001-point sweep.
 TARGET_MS = 0.2

@@ -24,9 +24,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import numpy as np  # noqa: E402
 import scipy.linalg  # noqa: E402
 
-from drake_susp.modal import ComputeModes, closed_form_matrices  # noqa: E402
-from drake_susp.modal.modes import solve_eigenproblems  # noqa: E402
-from drake_susp.modal.params import DATA_DIR, load_vehicle_parameters  # noqa: E402
+from drake_susp.vehicle import ComputeModes, closed_form_matrices  # noqa: E402
+from drake_susp.vehicle.modes import solve_eigenproblems  # noqa: E402
+from drake_susp.vehicle.params import DATA_DIR, load_vehicle_parameters  # noqa: E402
 
 PIPELINE_TARGET_S = 0.5
 EIGEN_RATIO_TARGET = 2.0

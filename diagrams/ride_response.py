@@ -6,7 +6,7 @@
 MODEL: shipped name (default kunchev_fig1) or parameter file. The full
 preloaded MultibodyPlant is simulated (or, with --linear, its Drake
 linearisation). CSV columns: t [s], the paper's coordinates [m, rad], the
-road height under each wheel [m]. Logic: drake_susp.modal.ride_response.
+road height under each wheel [m]. Logic: drake_susp.ride.response.
 """
 
 import argparse
@@ -15,11 +15,11 @@ import sys
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from drake_susp.errors import run_reporting_errors
-from drake_susp.fileio import atomic_output
-from drake_susp.modal.ride_response import MakeRideSimulationDiagram
-from drake_susp.progress import ProgressBar
-from drake_susp.simulate import AdvanceWithChecks
+from drake_susp.core.errors import run_reporting_errors
+from drake_susp.core.io import atomic_output
+from drake_susp.ride.response import MakeRideSimulationDiagram
+from drake_susp.core.progress import ProgressBar
+from drake_susp.core.simulate import AdvanceWithChecks
 
 
 def main(argv=None):

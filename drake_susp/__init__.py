@@ -6,12 +6,12 @@ modal analysis of full-vehicle ride models.  SI units, ISO 8855 axes
 (x forward, y left, z up) everywhere in the API.
 """
 
-from .errors import (AssemblyError, SimulationDivergedError, SingularConfigurationError,
+from drake_susp.core.errors import (AssemblyError, SimulationDivergedError, SingularConfigurationError,
                      SuspensionDataError)
-from .hardpoints import load_suspension, shipped_models
-from .model import MakeSuspensionModel, SuspensionModel
-from .motion import MotionResult, RunMotionAnalysis, sinusoidal_travel
-from .sweep import KinematicSweepResult, RunKinematicSweep
+from drake_susp.suspension.loader import load_suspension, shipped_models
+from drake_susp.suspension.model import MakeSuspensionModel, SuspensionModel
+from drake_susp.kinematics.motion import MotionResult, RunMotionAnalysis, sinusoidal_travel
+from drake_susp.kinematics.sweep import KinematicSweepResult, RunKinematicSweep
 
 __all__ = [
     "AssemblyError", "SimulationDivergedError", "SingularConfigurationError",

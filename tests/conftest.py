@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 import yaml
 
-from drake_susp.hardpoints import resolve_model_path
-from drake_susp.model import MakeSuspensionModel
-from drake_susp.sweep import RunKinematicSweep
+from drake_susp.suspension.loader import resolve_model_path
+from drake_susp.suspension.model import MakeSuspensionModel
+from drake_susp.kinematics.sweep import RunKinematicSweep
 
 MODELS = ("macpherson_405", "five_link", "five_link_lamat_variant", "axle_2s1c")
 DECLARED_MOBILITY = {"macpherson_405": 1, "five_link": 1, "five_link_lamat_variant": 1,
@@ -91,7 +91,7 @@ def _chassis_point(model, ctx, q, link, name):
 
 def _ball_residuals(model, ctx, q):
     """Loop-closure residuals of every ball constraint, computed here from
-    CalcPointsPositions (not through drake_susp.closure)."""
+    CalcPointsPositions (not through drake_susp.kinematics.closure)."""
     plant = model.plant
     plant.SetPositions(ctx, q)
     W = plant.world_frame()

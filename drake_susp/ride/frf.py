@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.ride.iso2631 import weighting_response
 from drake_susp.ride.iso8608 import temporal_psd
 

@@ -17,7 +17,7 @@ import math
 import numpy as np
 from scipy import signal
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 
 __all__ = [
     "WeightingParameters",

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 
 __all__ = [
     "N0",

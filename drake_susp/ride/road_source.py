@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 
 __all__ = [
     "ALEXANDRU_BUMP_HEIGHT_M",

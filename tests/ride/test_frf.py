@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.ride.frf import rms_response_to_road, road_input_frf, state_space_frf
 from drake_susp.ride.iso2631 import weighted_rms_from_psd
 from drake_susp.ride.iso8608 import ROAD_CLASS_GD0, N0

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import integrate, signal
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.ride.iso2631 import (
     WEIGHTINGS,
     comfort_label,

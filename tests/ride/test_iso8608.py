@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import integrate, signal
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.ride import iso8608
 from drake_susp.ride.iso8608 import (
     N0,

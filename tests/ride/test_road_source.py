@@ -6,7 +6,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Integrator, VectorLogSink
 
-from drake_susp.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.ride.iso8608 import random_road_profile
 from drake_susp.ride.road_source import (
     ALEXANDRU_BUMP_HEIGHT_M,

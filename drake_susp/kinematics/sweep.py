@@ -1,0 +1,355 @@
+"""Kinematic sweeps with K&C metrics.
+
+Independent suspensions sweep prescribed wheel-centre travel s (bump
+positive, the wheel centre's world z relative to the assembled design pose,
+chassis fixed).  A rigid axle sweeps left/right wheel travel (parallel,
+opposite or single) or prescribed (heave, roll) at the axle centre.
+Every point is a Newton-converged loop closure; its residual is reported.
+Output columns carry their units in their names; angles follow ISO 8855 and
+SAE/ISO signs (docs/conventions.md, docs/kinematics.md).
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake_susp.core.linalg import lu_solve
+from . import metrics as km
+from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_length
+from drake_susp.kinematics.continuation import March, _point
+from drake_susp.kinematics.position import SolveOptions
+from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
+
+__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
+
+SWEEP_MODES = TRAVEL_MODES
+#: The parameter column of each sweep mode (default travel_mm).
+_PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
+_DEG = 180.0 / np.pi
+
+
+@dataclass
+class KinematicSweepResult:
+    """Result of a kinematic sweep.
+
+    ``columns``: name -> (N,) array; units are in the names (mm, deg,
+    deg/mm, m, -).  ``q``: (N, nq) plant positions.  ``body_poses``: body
+    name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
+    loop-closure residual over the sweep.  ``assembly``: the design-pose
+    AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
+    model: str
+    mode: str
+    parameter: str
+    columns: dict
+    q: np.ndarray
+    body_poses: dict
+    max_residual_m: float
+    assembly: object
+    iterations: np.ndarray = field(default=None)
+
+
+def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
+                      poses=True, heave=0.0):
+    """Sweep ``model`` (a SuspensionModel) over ``values``.
+
+    ``values``: wheel travel [m] (modes parallel/opposite/single), axle
+    roll phi_X [rad] (mode 'roll', at the axle-centre height ``heave`` [m]
+    above design) or axle-centre heave [m] at zero roll (mode 'heave').
+    Returns a :class:`KinematicSweepResult`; displacements are measured
+    from the design pose."""
+    spec = model.spec
+    axle = spec.template == "rigid_axle"
+    if heave and mode != "roll":
+        raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+    if heave:
+        check_mode(model, "roll")                        # refuse a non-axle before heaving
+    q_start = _heaved_pose(model, heave, options) if heave else None
+    tp = MakeTravelProblem(model, mode, options, q_start)
+    closure = tp.closure
+    probe = _Probe(model, closure)
+    scale = _DEG if mode == "roll" else 1e3
+    values = np.asarray(values, float)
+    samples = March(closure, tp.q0, np.concatenate([[0.0], values]), tp.targets_of,
+                    tp.dtargets, options, tp.describe, progress, capture=probe.capture)
+    # Sample 0 is the design pose: the reference of every displacement.
+    samples[0] = _capture_at(probe, closure, model.Assemble(options)[0], tp.dtargets) \
+        if heave else samples[0]
+    raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
+    parameter = _PARAMETER.get(mode, "travel_mm")
+    columns = {parameter: values * scale}
+    named = probe.view(raw)
+    derived = _axle_columns(named, spec.guided.wheels) if axle else \
+        _corner_columns(named, spec, model, steer=mode == "steer")
+    columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
+    raw = {k: v[1:] for k, v in raw.items()}
+    columns["residual_m"] = raw["residual"]
+    body_poses = probe.body_poses(raw["q"]) if poses else {}
+    return KinematicSweepResult(spec.name, mode, parameter,
+                                columns, raw["q"], body_poses,
+                                float(np.max(raw["residual"])), tp.report, raw["iterations"])
+
+
+def _heaved_pose(model, heave, options):
+    """The axle raised by ``heave`` [m] at zero roll (continuation)."""
+    tp = MakeTravelProblem(model, "heave", options)
+    return March(tp.closure, tp.q0, [heave], tp.targets_of, tp.dtargets, options,
+                 tp.describe)[0].q
+
+
+def _capture_at(probe, closure, q, dtargets):
+    """Probe sample at the consistent pose ``q``."""
+    closure.set_positions(q)
+    r, J = closure.evaluate()
+    return probe.capture(_point(closure, 0.0, q, r, J, 0, dtargets))
+
+
+class _Probe:
+    """Captures, at each converged pose, the raw vectors the metrics need,
+    from the point kinematics already evaluated by the Newton solver."""
+
+    def __init__(self, model, closure):
+        self.model = model
+        self.closure = closure
+        kin = closure.kin
+        spec = model.spec
+        g = model.guided
+        cp = model.carrier_points
+        kin.points(g, oriented=True)
+        for w in spec.guided.wheels:
+            kin.points(g).add(w.center_point, cp[w.center_point])
+        gb = spec.guided
+        if gb.kingpin:
+            for name in gb.kingpin:
+                if name in cp:                  # on the guided body (else on the chassis)
+                    kin.points(g).add(name, cp[name])
+        if gb.track_alteration_point:
+            kin.points(g).add(gb.track_alteration_point, cp[gb.track_alteration_point])
+        for name, bA, pA, bB, pB, kind in model.springs:
+            kin.points(bB).add(f"{name}_end", pB)
+        self.rack_rhs = None
+        if model.rack_index is not None and not gb.kingpin:
+            self.rack_rhs = np.zeros(closure.n_rows)
+            self.rack_rhs[-1] = 1.0
+        # Conventions: the multilink steering axis is the screw axis when the
+        # rack moves with the spring locked (its length row replaces travel).
+        self.locked_spring = SpringLengthRow(model, kin)
+        self.travel_row = closure.n_constraints
+        self._unit_travel = np.zeros(closure.n_rows)
+        self._unit_travel[self.travel_row] = 1.0
+
+    def capture(self, pt):
+        """Raw state at a converged pose: all point positions P (3 x K) and
+        their velocities per unit sweep parameter V (K x 3)."""
+        kin = self.closure.kin
+        out = {"q": pt.q.copy(), "P": kin.P, "V": (kin.J @ pt.tangent).reshape(-1, 3),
+               "residual": float(np.abs(pt.r[:self.closure.n_constraints]).max()),
+               "iterations": pt.iterations, "rcond": pt.rcond}
+        if self.rack_rhs is not None:
+            out["V_steer"] = (kin.J @ self._steer_tangent(pt)).reshape(-1, 3)
+        return out
+
+    def _steer_tangent(self, pt):
+        """dv per unit rack travel with the spring length (or, without a
+        spring, the wheel travel) held."""
+        y = lu_solve(pt.lu, self.rack_rhs)
+        if not self.locked_spring:
+            return y
+        # Replace the travel row by the spring-length row: a rank-one change
+        # of J, solved with J's LU factors (Sherman-Morrison).
+        i = self.travel_row
+        c = self.locked_spring.evaluate_row(self.closure.kin) - pt.J[i]
+        w = lu_solve(pt.lu, self._unit_travel)
+        denom = 1.0 + c @ w
+        if abs(denom) < 1e-10 * (1.0 + abs(c @ w)):   # spring length not independent
+            return np.full_like(y, np.nan)
+        return y - w * (c @ y) / denom
+
+    def view(self, raw):
+        """Named per-sample vectors from the stacked raw arrays."""
+        kin, g = self.closure.kin, self.model.guided
+        P, V = raw["P"], raw["V"]
+        pos = lambda b, n: P[:, :, kin.gid(b, n)]
+        vel = lambda b, n, key="V": raw[key][:, kin.gid(b, n), :]
+        i0 = kin.gid(g, "_origin")
+        R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
+        out = {"R": R, "origin": pos(g, "_origin"),
+               "omega": axes_rate(R, [vel(g, n) for n in AXIS_POINTS])}
+        spec = self.model.spec
+        for w in spec.guided.wheels:
+            out[f"W_{w.side}"] = pos(g, w.center_point)
+            out[f"vW_{w.side}"] = vel(g, w.center_point)
+        gb = spec.guided
+        if gb.kingpin:
+            for key, name in zip("LU", gb.kingpin):
+                if name in self.model.carrier_points:
+                    out[key] = pos(g, name)
+                    out[f"v{key}"] = vel(g, name)
+        if gb.track_alteration_point:
+            out["track_point"] = pos(g, gb.track_alteration_point)
+        if "V_steer" in raw:
+            w = spec.guided.wheels[0]
+            out["omega_steer"] = axes_rate(R, [vel(g, n, "V_steer")
+                                            for n in AXIS_POINTS])
+            out["vW_steer"] = vel(g, w.center_point, "V_steer")
+        for name, bA, pA, bB, pB, kind in self.model.springs:
+            u = pos(bB, f"{name}_end") - pA
+            length = np.linalg.norm(u, axis=1)
+            out[f"len_{name}"] = length
+            out[f"rate_{name}"] = np.sum(u * vel(bB, f"{name}_end"), axis=1) / length
+        out["residual"] = raw["residual"]
+        out["rcond"] = raw["rcond"]
+        return out
+
+    def body_poses(self, qs):
+        """World poses of the bodies that carry named points, per sample."""
+        plant, ctx = self.model.plant, self.model.context
+        names = [n for n in self.model.body_points if n != "ground"]
+        bodies = {n: plant.GetBodyByName(n) for n in names}
+        out = {n: np.empty((len(qs), 4, 4)) for n in names}
+        for i, q in enumerate(qs):
+            plant.SetPositions(ctx, q)
+            for n, b in bodies.items():
+                out[n][i] = plant.EvalBodyPoseInWorld(ctx, b).GetAsMatrix4()
+        return out
+
+
+class SpringLengthRow:
+    """The Jacobian row of the first spring's length (None-like when the
+    model has no spring: ``bool(row)`` is False)."""
+
+    def __init__(self, model, kin):
+        self.spring = next((s for s in model.springs if s[5] == "spring"), None)
+        if self.spring is not None:
+            name, bA, pA, bB, pB, kind = self.spring
+            kin.points(bB).add(f"{name}_end", pB)
+
+    def __bool__(self):
+        return self.spring is not None
+
+    def driver(self):
+        """A 'length' Driver holding this spring at its current length."""
+        name, bA, pA, bB, pB, kind = self.spring
+        return Driver(f"{name}_length", "length", bB, f"{name}_end", p_B=tuple(pB),
+                      anchor=tuple(pA))
+
+    def evaluate_row(self, kin):
+        """d(length)/dv at the pose held in ``kin`` (after an update)."""
+        name, bA, pA, bB, pB, kind = self.spring
+        return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
+
+
+def _corner_columns(raw, spec, model, steer=False):
+    """K&C columns of an independent corner.  In a steer sweep the tangent
+    is per unit rack travel: the travel gradients, motion ratios and instant
+    centres are replaced by the steer gradients."""
+    w = spec.guided.wheels[0]
+    sigma = w.sigma
+    a_B = w.spin_axis          # guided body is world-aligned at design
+    R = raw["R"]
+    a = np.einsum("nij,j->ni", R, a_B)
+    omega = raw["omega"]
+    da = np.cross(omega, a)
+    W = raw[f"W_{w.side}"]
+    vW = raw[f"vW_{w.side}"]
+    i0 = 0
+    z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
+    C = km.contact_point(W, a, z_g)
+    cols = {}
+    cols["camber_deg"] = km.camber(a) * _DEG
+    cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    if steer:
+        h = km.heading(a, sigma)
+        cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
+        cols["toe_per_rack_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+        cols["camber_per_rack_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+    else:
+        cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+        cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+    e = L = de = None
+    gb = spec.guided
+    if gb.kingpin:
+        L, U = raw["L"], raw.get("U", spec.point(gb.kingpin[1]))   # U may be on the chassis
+        d = U - L
+        n = np.linalg.norm(d, axis=1)[:, None]
+        e = d / n
+        dd = raw.get("vU", 0.0) - raw["vL"]
+        de = (dd - e * np.sum(e * dd, axis=1)[:, None]) / n
+    elif "omega_steer" in raw:
+        point, direction, _ = km.screw_axis(raw["omega_steer"], raw["vW_steer"], W)
+        e = direction * np.sign(direction[:, 2])[:, None]
+        L = point
+    if e is not None:
+        G = km.steer_axis_ground_point(L, e, z_g)
+        cols["caster_deg"] = km.caster(e) * _DEG
+        cols["kpi_deg"] = km.kingpin_inclination(e, sigma) * _DEG
+        cols["scrub_radius_mm"] = km.scrub_radius(C, G, a) * 1e3
+        cols["trail_mm"] = km.mechanical_trail(G, C, a, sigma) * 1e3
+        cols["kingpin_offset_mm"] = km.kingpin_offset_at_wheel_centre(W, L, e, a) * 1e3
+        if de is not None and not steer:
+            cols["caster_gain_deg_per_mm"] = km.caster_rate(e, de) * _DEG * 1e-3
+    dW = W - W[i0]
+    cols["dx_wc_mm"] = dW[:, 0] * 1e3
+    cols["dy_wc_mm"] = dW[:, 1] * 1e3
+    cols["dz_wc_mm"] = dW[:, 2] * 1e3
+    cols["half_track_change_mm"] = sigma * (C[:, 1] - C[i0, 1]) * 1e3
+    if "track_point" in raw:
+        cols["track_alteration_mm"] = sigma * (raw["track_point"][:, 1]
+                                               - raw["track_point"][i0, 1]) * 1e3
+    kinds = [s[5] for s in model.springs]
+    for name, bA, pA, bB, pB, kind in model.springs:
+        cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
+        if not steer:
+            label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
+            cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
+    cols["jacobian_rcond"] = raw["rcond"]
+    if steer:
+        return cols
+    fvic = km.front_view_instant_centre(omega, vW, W)
+    svic = km.side_view_instant_centre(omega, vW, W)
+    cols["fvic_y_mm"] = fvic[:, 1] * 1e3
+    cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
+    cols["svic_x_mm"] = svic[:, 0] * 1e3
+    cols["svic_z_mm"] = (svic[:, 2] - z_g) * 1e3
+    cols["roll_centre_height_mm"] = km.roll_centre_height(C, fvic, z_g) * 1e3
+    return cols
+
+
+def _axle_columns(raw, wheels):
+    R = raw["R"]
+    phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
+    i0 = 0
+    P = raw["origin"]
+    cols = {}
+    cols["roll_deg"] = phi_x * _DEG
+    cols["heave_mm"] = (P[:, 2] - P[i0, 2]) * 1e3
+    for w in sorted(wheels, key=lambda w: -w.sigma):
+        W = raw[f"W_{w.side}"]
+        cols[f"{w.side}_travel_mm"] = (W[:, 2] - W[i0, 2]) * 1e3
+    cols["dX_P_mm"] = (P[:, 0] - P[i0, 0]) * 1e3
+    cols["dY_P_mm"] = (P[:, 1] - P[i0, 1]) * 1e3
+    cols["phi_Y_deg"] = phi_y * _DEG
+    cols["phi_Z_deg"] = phi_z * _DEG
+    rates = _rpy_rates(phi_x, phi_y, phi_z, raw["omega"])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # undefined where the sweep does not roll the axle (parallel travel)
+        cols["roll_steer_coeff"] = np.where(np.abs(rates[:, 0]) > 1e-9 * np.abs(rates).max(),
+                                            rates[:, 2] / rates[:, 0], np.nan)
+    for w in sorted(wheels, key=lambda w: -w.sigma):
+        a = np.einsum("nij,j->ni", R, w.spin_axis)
+        cols[f"camber_{w.side}_deg"] = km.camber(a) * _DEG
+        cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
+    cols["jacobian_rcond"] = raw["rcond"]
+    return cols
+
+
+def _rpy_rates(r, p, y, omega):
+    """d(phi_X, phi_Y, phi_Z)/dparam from world angular velocity per unit
+    param, for R = Rz Ry Rx."""
+    cy, sy, cp, sp = np.cos(y), np.sin(y), np.cos(p), np.sin(p)
+    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
+    rd = (cy * wx + sy * wy) / cp
+    pd = -sy * wx + cy * wy
+    yd = wz + sp * rd
+    return np.column_stack([rd, pd, yd])
+

@@ -1,0 +1,87 @@
+"""Build a Drake MultibodyPlant from a suspension :class:`Topology`."""
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
+                                    LinearSpringDamper, PrismaticJoint, RevoluteJoint,
+                                    RigidBody, RotationalInertia, RpyFloatingJoint,
+                                    SpatialInertia, UniversalJoint, WeldJoint)
+
+from drake_susp.suspension.topology import GROUND, MakeTopology
+
+__all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
+
+
+def to_rigid_transform(X):
+    """4x4 numpy transform -> RigidTransform."""
+    return RigidTransform(RotationMatrix(X[:3, :3]), X[:3, 3])
+
+
+def _spatial_inertia(body):
+    I = body.I_B
+    rot = RotationalInertia(I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
+    return SpatialInertia.MakeFromCentralInertia(body.mass, body.com_B, rot)
+
+
+def AddSuspension(plant, topology, model_instance=None):
+    """Add the bodies, joints, ball constraints (discrete plants only) and
+    force elements of ``topology`` to ``plant``.  Returns a dict body name
+    -> RigidBody.  The plant is not finalized."""
+    if model_instance is None:
+        model_instance = plant.AddModelInstance(topology.name)
+    bodies = {}
+    for b in topology.bodies:
+        bodies[b.name] = plant.AddRigidBody(b.name, model_instance, _spatial_inertia(b))
+
+    def frame(body_name, X, name):
+        parent = plant.world_frame() if body_name == "world" else bodies[body_name].body_frame()
+        if np.allclose(X, np.eye(4)):
+            return parent
+        return plant.AddFrame(FixedOffsetFrame(name, parent, to_rigid_transform(X)))
+
+    for j in topology.joints:
+        F = frame(j.parent, j.X_PF, f"{j.name}_F")
+        M = frame(j.child, j.X_CM, f"{j.name}_M")
+        if j.kind == "weld":
+            plant.AddJoint(WeldJoint(j.name, F, M, RigidTransform()))
+        elif j.kind == "revolute":
+            plant.AddJoint(RevoluteJoint(j.name, F, M, j.axis_F))
+        elif j.kind == "prismatic":
+            plant.AddJoint(PrismaticJoint(j.name, F, M, j.axis_F))
+        elif j.kind == "universal":
+            plant.AddJoint(UniversalJoint(j.name, F, M))
+        elif j.kind == "rpy_floating":
+            plant.AddJoint(RpyFloatingJoint(j.name, F, M))
+        else:
+            raise ValueError(f"unknown joint kind {j.kind}")
+
+    if plant.time_step() > 0:
+        for c in topology.balls:
+            plant.AddBallConstraint(bodies[c.body_A], c.p_AP, bodies[c.body_B], c.p_BQ)
+    for s in topology.springs:
+        plant.AddForceElement(LinearSpringDamper(
+            bodies[s.body_A], s.p_AP, bodies[s.body_B], s.p_BQ,
+            s.free_length, s.stiffness, s.damping))
+    for t in topology.top_mount_springs:
+        F = frame(GROUND, t.X_GF, f"{t.name}_F")
+        plant.AddForceElement(LinearBushingRollPitchYaw(
+            F, bodies[t.strut].body_frame(), [t.stiffness, t.stiffness, 0.0], [0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]))
+    return bodies
+
+
+def MakeSuspensionPlant(spec, time_step=1e-3, gravity=True):
+    """A finalized MultibodyPlant of ``spec``.  ``time_step`` > 0 gives a
+    discrete SAP plant with the ball constraints; 0 gives a continuous tree
+    plant without them (kinematics only).  Returns (plant, topology)."""
+    topology = MakeTopology(spec)
+    plant = MultibodyPlant(time_step)
+    if time_step > 0:
+        from pydrake.multibody.plant import DiscreteContactApproximation
+        plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
+    AddSuspension(plant, topology)
+    if not gravity:
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
+    plant.Finalize()
+    return plant, topology
