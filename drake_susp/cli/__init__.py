@@ -1,1 +1,1 @@
-"""drake_susp.cli.main."""
+"""The ``drake-susp`` command line (``drake_susp.cli.main:main``)."""

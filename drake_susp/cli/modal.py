@@ -24,10 +24,10 @@ from pathlib import Path
 from drake_susp.core.errors import SuspensionDataError, run_reporting_errors
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
 
-__all__ = ["add_modal_parser", "run_modal", "main"]
+__all__ = ["add_parser", "add_modal_parser", "run_modal", "main"]
 
 
-def add_modal_parser(subparsers):
+def add_parser(subparsers):
     """Register the ``modal`` subcommand on an argparse subparsers object."""
     p = subparsers.add_parser(
         "modal", help="modal analysis of the Kunchev-Pavlov vehicle models",
@@ -35,6 +35,9 @@ def add_modal_parser(subparsers):
     _add_arguments(p)
     p.set_defaults(func=run_modal)
     return p
+
+
+add_modal_parser = add_parser
 
 
 def _add_arguments(p):

@@ -8,6 +8,8 @@ import sys
 
 __all__ = [
     "run_reporting_errors",
+    "DrakeSuspError",
+    "UsageError",
     "SuspensionDataError",
     "AssemblyError",
     "SingularConfigurationError",
@@ -15,7 +17,16 @@ __all__ = [
 ]
 
 
-class SuspensionDataError(ValueError):
+class DrakeSuspError(Exception):
+    """Base of every error drake-susp raises on purpose (bad input, geometry
+    that cannot assemble, a diverging simulation)."""
+
+
+class UsageError(DrakeSuspError, ValueError):
+    """A command-line option or API argument is out of range or inconsistent."""
+
+
+class SuspensionDataError(DrakeSuspError, ValueError):
     """A data file is malformed: unknown key, missing field, bad unit or value."""
 
     def __init__(self, source, field, reason):
@@ -25,7 +36,7 @@ class SuspensionDataError(ValueError):
         super().__init__(f"{self.source}: field '{field}': {reason}")
 
 
-class AssemblyError(RuntimeError):
+class AssemblyError(DrakeSuspError, RuntimeError):
     """The loop closures cannot be satisfied (geometry cannot assemble or the
     requested travel is beyond the reachable range)."""
 
@@ -40,7 +51,7 @@ class SingularConfigurationError(AssemblyError):
     """The constraint Jacobian lost rank (a lock-up or branch point)."""
 
 
-class SimulationDivergedError(RuntimeError):
+class SimulationDivergedError(DrakeSuspError, RuntimeError):
     """A time simulation produced non-finite or runaway states."""
 
 

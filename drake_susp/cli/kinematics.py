@@ -1,0 +1,94 @@
+"""`drake-susp kinematics`: kinematic sweep with K&C metrics."""
+
+import time
+
+import numpy as np
+
+from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
+from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(sub):
+    k = sub.add_parser("kinematics", help="kinematic sweep with K&C metrics")
+    k.add_argument("model", help="shipped model name or path to a hardpoint YAML file")
+    k.add_argument("--travel", default=None,
+                   help=f"wheel travel start:stop:step [mm] (default {DEFAULT_TRAVEL})")
+    k.add_argument("--roll", default=None,
+                   help="axle only: roll start:stop:step [deg] at constant heave")
+    k.add_argument("--mode", default=None,
+                   choices=["parallel", "opposite", "single", "heave", "steer"],
+                   help="axle: how the two wheels follow the travel, or 'heave' of the "
+                        "axle centre at zero roll; corner: 'steer' makes --travel the "
+                        "steering-rack travel at design ride height (default parallel)")
+    k.add_argument("--heave", type=float, default=0.0,
+                   help="axle, with --roll: axle-centre height above design [mm]")
+    k.add_argument("--csv", help="write the K&C table here")
+    k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
+    k.add_argument("--html", help="write a standalone Meshcat animation here")
+    k.add_argument("--quiet", action="store_true", help="no progress bar")
+    k.set_defaults(func=run)
+    return k
+
+
+def run(args):
+    from drake_susp.suspension.model import MakeSuspensionModel
+    from drake_susp.core.progress import ProgressBar
+    from drake_susp.kinematics.sweep import RunKinematicSweep
+
+    check_suffix(args.plot, IMAGE_SUFFIXES, "--plot")
+    check_suffix(args.html, (".html", ".htm"), "--html")
+    model = MakeSuspensionModel(args.model)
+    heave = 0.0
+    if args.roll is not None:
+        if args.travel is not None or args.mode is not None:
+            raise ValueError("--roll prescribes roll at constant heave; do not combine it "
+                             "with --travel or --mode")
+        mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
+        if not np.isfinite(args.heave):
+            raise ValueError(f"--heave {args.heave}: expected a finite number [mm]")
+        heave = args.heave * 1e-3
+    elif args.heave:
+        raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
+                         "use --mode heave --travel ...")
+    else:
+        mode = args.mode or "parallel"
+        values = parse_range(args.travel or DEFAULT_TRAVEL) * 1e-3
+    # Stage the outputs first: a bad path fails before a long sweep.
+    with staged_outputs(args.csv, args.plot, args.html) as tmp:
+        t0 = time.perf_counter()
+        bar = ProgressBar(f"{model.spec.name} {mode}",
+                          enabled=not args.quiet and len(values) > 2000)
+        result = RunKinematicSweep(model, values, mode, progress=bar,
+                                   poses=args.html is not None, heave=heave)
+        elapsed = time.perf_counter() - t0
+        _write_kinematics_outputs(args, model, mode, result, tmp)
+    rep = result.assembly
+    print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
+          f"(declared {model.spec.mobility}), max residual {result.max_residual_m:.2e} m, "
+          f"design residual {rep.design_residual_m:.2e} m, "
+          f"{elapsed / len(values) * 1e3:.3f} ms/point")
+    return 0
+
+
+def _write_kinematics_outputs(args, model, mode, result, tmp):
+    """Write the requested outputs to their staged temporary paths."""
+    from drake_susp.core.tables import write_columns_csv
+    if args.csv:
+        write_columns_csv(result.columns, tmp[args.csv])
+    if args.plot:
+        from drake_susp.viz.kinematics_plots import plot_axle_figure, plot_kc_panels
+        title = f"{model.spec.name} ({mode})"
+        if model.spec.template == "rigid_axle":
+            plot_axle_figure(result.columns, tmp[args.plot], title=title,
+                             x={"roll": "roll_deg", "opposite": "roll_deg",
+                                "heave": "heave_mm"}.get(mode, "left_travel_mm"))
+        else:
+            plot_kc_panels(result.columns, tmp[args.plot], title=title, x=result.parameter)
+    if args.html:
+        from drake_susp.viz.animation import WriteSweepAnimationHtml
+        ground = {n: p for n, p in model.body_points["ground"].items()}
+        points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
+        WriteSweepAnimationHtml(points, result.body_poses, tmp[args.html], ground_points=ground,
+                                title=f"{model.spec.name} {mode} sweep")
