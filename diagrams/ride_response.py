@@ -16,7 +16,7 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from drake_susp.core.errors import run_reporting_errors
-from drake_susp.core.io import atomic_output
+from drake_susp.core.tables import write_columns_csv
 from drake_susp.ride.response import MakeRideSimulationDiagram
 from drake_susp.core.progress import ProgressBar
 from drake_susp.core.simulate import AdvanceWithChecks
@@ -52,9 +52,9 @@ def run(a):
     t = slog.sample_times()
     q = slog.data()[sim.q_index, :].T
     h = np.array([np.interp(t, rlog.sample_times(), row) for row in rlog.data()]).T
-    header = ",".join(["t"] + list(sim.coordinates) + [f"road_{w}" for w in sim.wheels])
-    with atomic_output(a.out) as tmp:
-        np.savetxt(tmp, np.column_stack([t, q, h]), delimiter=",", header=header, comments="")
+    columns = {"t": t, **{c: q[:, i] for i, c in enumerate(sim.coordinates)},
+               **{f"road_{w}": h[:, i] for i, w in enumerate(sim.wheels)}}
+    write_columns_csv(columns, a.out)
     print(f"wrote {a.out}: {t.size} samples, RMS z0 = "
           f"{np.sqrt(np.mean(q[:, 0] ** 2)):.4g} m")
     return 0

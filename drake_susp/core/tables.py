@@ -27,7 +27,8 @@ def read_columns_csv(path):
 
 
 def to_jsonable(obj):
-    """numpy arrays/scalars -> lists/floats, recursively."""
+    """numpy arrays/scalars -> lists/floats, recursively; NaN and +-inf -> None
+    (JSON has no such numbers).  The one JSON sanitiser of the package."""
     if isinstance(obj, dict):
         return {str(k): to_jsonable(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
@@ -38,6 +39,8 @@ def to_jsonable(obj):
         return float(obj) if np.isfinite(obj) else None
     if isinstance(obj, np.integer):
         return int(obj)
+    if isinstance(obj, np.bool_):
+        return bool(obj)
     return obj
 
 

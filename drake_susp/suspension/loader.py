@@ -5,25 +5,30 @@ inertia is converted here, once, to SI in ISO 8855 axes.  Every problem is
 reported as one :class:`SuspensionDataError` naming the file and the field.
 """
 
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from drake_susp.core.errors import SuspensionDataError
 from drake_susp.core.geometry import frame_with_z, rotation_between, rs_arm_frame
+from drake_susp.core.schema import Checker, describe_value
+from drake_susp.core.units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix, derived_unit, to_si
+from drake_susp.core.yamlio import (INHERIT_ALIASES, INHERIT_KEY, read_with_extends,
+                                    resolve_data_file, shipped_names)
 from drake_susp.suspension.spec import (FORCE_TYPES, LINK_TYPES, ForceElement, GuidedBody, Link,
                    MassElement, SuspensionSpec, Wheel)
-from drake_susp.core.units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix
 
 __all__ = ["load_suspension", "shipped_models", "resolve_model_path"]
 
 _TOP_KEYS = {"name", "template", "description", "source", "units", "axes", "side",
              "mobility", "hardpoints", "guided_body", "links", "force_elements",
-             "steering", "extends", "hardpoint_offsets"}
+             "steering", "hardpoint_offsets", INHERIT_KEY, *INHERIT_ALIASES}
+_VARIANT_KEYS = {"name", "description", "source", "units", "axes", "hardpoint_offsets",
+                 INHERIT_KEY, *INHERIT_ALIASES}
 _SOURCE_KEYS = {"citation", "choices", "licence"}
-_UNIT_KEYS = {"length", "inertia"}
+#: units keys -> quantity; all but length are optional (defaults below)
+_UNIT_KEYS = {"length": "length", "inertia": "inertia", "stiffness": "stiffness",
+              "damping": "damping", "torsional_stiffness": "torsional_stiffness"}
 _GUIDED_KEYS = {"name", "origin", "wheels", "mass_elements", "kingpin",
                 "track_alteration_point"}
 _WHEEL_KEYS = {"side", "wheel_center", "spin_axis", "loaded_radius"}
@@ -46,155 +51,130 @@ _MIN_LINK_LENGTH = 1e-6
 #: Largest distance [m] of a strut top mount from the guided body's strut
 #: axis that assembly may absorb (rounded design data, ~0.01 mm).
 _MAX_STRUT_OFFSET = 5e-4
-_PACKAGE = "drake_susp"
+_KIND = "suspensions"
 
 
 def shipped_models():
     """Names of the shipped suspension models."""
-    root = resources.files(_PACKAGE) / "data" / "suspensions"
-    return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".yaml"))
+    return shipped_names(_KIND)
 
 
 def resolve_model_path(model):
     """Path of a shipped model name, or ``model`` itself if it is a file."""
-    path = Path(model)
-    if path.suffix in (".yaml", ".yml") or path.exists():
-        if not path.is_file():
-            raise SuspensionDataError(model, "file", "no such file")
-        return path
-    candidate = resources.files(_PACKAGE) / "data" / "suspensions" / f"{model}.yaml"
-    if not candidate.is_file():
-        raise SuspensionDataError(model, "model", "not a file and not a shipped model; "
-                                  f"shipped: {', '.join(shipped_models())}")
-    return Path(str(candidate))
+    return resolve_data_file(model, _KIND)
 
 
 def load_suspension(model):
-    """Load a shipped model name or a YAML path; return a SuspensionSpec (SI, ISO)."""
-    path = resolve_model_path(model)
-    raw = _read_yaml(path)
-    if "extends" in raw:
-        raw = _apply_extends(raw, path)
+    """Load a shipped model name or a YAML path; return a SuspensionSpec (SI, ISO).
+
+    A file may extend another (key ``extends``; ``base`` is an alias): it
+    then holds only ``hardpoint_offsets`` (in its own units and axes) and
+    its name, description and source."""
+    chain = read_with_extends(resolve_model_path(model), _KIND)
+    path, raw = chain[0]
+    for var_path, var_raw in chain[1:]:
+        raw = _apply_variant(raw, chain[0], var_path, var_raw)
+        path = var_path
     return _Parser(path, raw).parse()
 
 
-def _read_yaml(path):
-    try:
-        raw = yaml.safe_load(Path(path).read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else "document"
-        raise SuspensionDataError(path, where, f"malformed YAML: "
-                                  f"{getattr(exc, 'problem', exc)}") from None
-    except OSError as exc:
-        raise SuspensionDataError(path, "file", exc.strerror) from None
-    if not isinstance(raw, dict):
-        raise SuspensionDataError(path, "document", "expected a mapping at top level")
-    return raw
-
-
-def _apply_extends(raw, path):
-    """Merge a variant file onto its base.  Offsets are converted from the
-    variant's units/axes to the base file's units/axes."""
-    unknown = set(raw) - {"name", "extends", "description", "source", "units", "axes",
-                          "hardpoint_offsets"}
-    if unknown:
-        raise SuspensionDataError(path, sorted(unknown)[0],
-                                  "unknown key in a variant file (extends)")
-    base = raw["extends"]
-    if not isinstance(base, str) or not base:
-        raise SuspensionDataError(path, "extends", f"expected a model name or file, got {base!r}")
-    local = path.parent / base
-    base_path = local if local.is_file() else resolve_model_path(base)
-    base = _read_yaml(base_path)
-    merged = dict(base)
+def _apply_variant(merged, root, path, raw):
+    """Merge the variant ``raw`` (file ``path``) onto ``merged``, whose
+    hardpoints are in the units/axes of the root file ``root`` (path, raw).
+    Offsets are converted from the variant's units/axes to the root's."""
+    checker = Checker(path)
+    checker.mapping(raw, "", _VARIANT_KEYS)
+    root_path, root_raw = root
+    merged = dict(merged)
     for key in ("name", "description", "source"):
         if key in raw:
             merged[key] = raw[key]
-    base_parser = _Parser(base_path, base)
-    var_parser = _Parser(path, raw, side=base.get("side"))
-    offsets = raw.get("hardpoint_offsets") or {}
-    if not isinstance(offsets, dict):
-        raise SuspensionDataError(path, "hardpoint_offsets", "expected a mapping")
-    points = dict(base.get("hardpoints") or {})
+    base_parser = _Parser(root_path, root_raw)
+    var_parser = _Parser(path, raw, side=root_raw.get("side"))
+    offsets = checker.mapping(raw.get("hardpoint_offsets") or {}, "hardpoint_offsets")
+    points = dict(checker.mapping(root_raw.get("hardpoints") or {}, "hardpoints"))
     for name, off in offsets.items():
         if name not in points:
-            raise SuspensionDataError(path, f"hardpoint_offsets.{name}",
-                                      f"no hardpoint '{name}' in base {base_path.name}")
-        d_iso = var_parser.vector(off, f"hardpoint_offsets.{name}") * var_parser.scale
+            checker.fail(f"hardpoint_offsets.{name}",
+                         f"no hardpoint '{name}' in base {root_path.name}")
+        base_point = base_parser.vector(points[name], f"hardpoints.{name}")
+        d_iso = var_parser.to_iso(var_parser.vector(off, f"hardpoint_offsets.{name}"))
         d_base = base_parser.T.T @ d_iso / base_parser.scale   # T is a signed permutation
-        points[name] = list(np.asarray(points[name], float) + d_base)
+        points[name] = list(base_point + d_base)
     merged["hardpoints"] = points
-    merged["_variant_of"] = str(base_path)
+    merged["_variant_of"] = str(root_path)
+    for key in (INHERIT_KEY, *INHERIT_ALIASES):
+        merged.pop(key, None)
     return merged
 
 
-class _Parser:
+class _Parser(Checker):
     """Validating converter for one raw YAML mapping."""
 
     def __init__(self, path, raw, side=None):
+        super().__init__(Path(path))
         self.path = Path(path)
         self.raw = raw
+        self.mapping(raw, "")
         units = raw.get("units")
-        if not isinstance(units, dict):
+        if units is None:
             self.fail("units", "missing; declare e.g. {length: mm}")
-        self.check_keys(units, _UNIT_KEYS, "units")
-        length = units.get("length")
+        self.mapping(units, "units", set(_UNIT_KEYS), example="{length: mm}")
+        length = self.text(units.get("length"), "units.length", example="mm")
         if length not in LENGTH_UNITS:
             self.fail("units.length", f"'{length}' is not one of {sorted(LENGTH_UNITS)}")
         self.scale = LENGTH_UNITS[length]
-        inertia = units.get("inertia", "kg*m^2")
-        if inertia not in INERTIA_UNITS:
-            self.fail("units.inertia", f"'{inertia}' is not one of {sorted(INERTIA_UNITS)}")
-        self.inertia_scale = INERTIA_UNITS[inertia]
-        self.units = {"length": length, "inertia": inertia}
+        self.units = {"length": length}
+        self.unit_scale = {}
+        for key, quantity in _UNIT_KEYS.items():
+            if key == "length":
+                continue
+            # inertia defaults to kg*m^2; the others to N/<length>, N*s/<length>, ...
+            default = "kg*m^2" if key == "inertia" else derived_unit(quantity, length)
+            unit = units.get(key, default)
+            self.unit_scale[key] = self._unit(unit, f"units.{key}", quantity)
+            self.units[key] = unit
+        self.inertia_scale = self.unit_scale["inertia"]
         axes = raw.get("axes")
-        if not isinstance(axes, dict):
+        if axes is None:
             self.fail("axes", "missing; declare e.g. {x: forward, y: left, z: up}")
-        self.check_keys(axes, {"x", "y", "z"}, "axes")
+        self.mapping(axes, "axes", {"x", "y", "z"}, example="{x: forward, y: left, z: up}")
+        if side is None:
+            side = raw.get("side")
+            if side is not None:
+                self.text(side, "side", choices=("left", "right"))
         try:
-            self.T = axes_matrix(axes, side if side is not None else raw.get("side"))
+            self.T = axes_matrix(axes, side)
         except ValueError as exc:
             self.fail("axes", str(exc))
         self.axes = dict(axes)
 
     # -- helpers ---------------------------------------------------------
-    def fail(self, field, reason):
-        raise SuspensionDataError(self.path, field, reason)
+    def _unit(self, unit, where, quantity):
+        """SI factor of ``unit`` (a declared unit of ``quantity``)."""
+        self.text(unit, where, example=derived_unit(quantity, "mm")
+                  if quantity != "inertia" else "kg*mm^2")
+        try:
+            return to_si(1.0, unit, quantity)
+        except ValueError as exc:
+            self.fail(where, f"'{unit}' is not one of {sorted(INERTIA_UNITS)}"
+                      if quantity == "inertia" else str(exc))
 
     def check_keys(self, mapping, allowed, where):
-        if not isinstance(mapping, dict):
-            self.fail(where, "expected a mapping")
-        for key in mapping:
-            if key not in allowed:
-                self.fail(f"{where}.{key}" if where else key,
-                          f"unknown key; expected one of {sorted(allowed)}")
+        self.mapping(mapping, where, allowed)
 
-    def require(self, mapping, key, where):
-        if key not in mapping or mapping[key] is None:
-            self.fail(f"{where}.{key}" if where else key, "missing")
-        return mapping[key]
+    def vector(self, value, where, n=3, quantity="length", scale=None):
+        """A list of ``n`` numbers as written (source units); each is
+        range-checked as ``quantity`` after ``scale`` (default the length
+        scale for lengths, 1 otherwise)."""
+        if scale is None:
+            scale = self.scale if quantity == "length" else 1.0
+        self.numbers(value, where, n, quantity, scale)
+        return np.array(value, float)
 
-    def text(self, value, where):
-        """A string field (names, types, sides)."""
-        if not isinstance(value, str) or not value:
-            self.fail(where, f"expected a name (text), got {value!r}")
-        return value
-
-    def number(self, value, where, positive=False, nonnegative=False):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                or not np.isfinite(value):
-            self.fail(where, f"expected a finite number, got {value!r}")
-        if positive and value <= 0:
-            self.fail(where, f"must be positive, got {value}")
-        if nonnegative and value < 0:
-            self.fail(where, f"must not be negative, got {value}")
-        return float(value)
-
-    def vector(self, value, where, n=3):
-        if not isinstance(value, (list, tuple)) or len(value) != n:
-            self.fail(where, f"expected a list of {n} numbers, got {value!r}")
-        return np.array([self.number(v, f"{where}[{i}]") for i, v in enumerate(value)])
+    def direction(self, value, where):
+        """A direction written in source axes -> ISO (not normalised)."""
+        return self.T @ self.vector(value, where, quantity="factor")
 
     def to_iso(self, p_source):
         return self.T @ p_source * self.scale
@@ -209,7 +189,7 @@ class _Parser:
 
     def point_name(self, value, where):
         if not isinstance(value, str):
-            self.fail(where, f"expected a hardpoint name, got {value!r}")
+            self.fail(where, f"expected a hardpoint name, got {describe_value(value)}")
         if value not in self.points:
             self.fail(where, f"unknown hardpoint '{value}'")
         return value
@@ -218,25 +198,28 @@ class _Parser:
         """Inertia about the COM in ISO axes [kg*m^2].  ``rod_frame``: the
         link's frame (z along the rod or arm) for the link-frame forms."""
         if isinstance(value, list):
-            t = self.vector(value, where, 6) * self.inertia_scale
+            t = self.vector(value, where, 6, "inertia", self.inertia_scale) * self.inertia_scale
             return self.T @ _tensor(t) @ self.T.T
-        self.check_keys(value, _INERTIA_KEYS, where)
-        frame = self.require(value, "frame", where)
-        units = value.get("units")
+        if not isinstance(value, dict):
+            self.fail(where, "expected a list [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or a mapping "
+                      f"{{frame: ...}}, got {describe_value(value)}")
+        self.mapping(value, where, _INERTIA_KEYS)
+        frame = self.text(self.require(value, "frame", where), f"{where}.frame",
+                          choices=("rod", "reference_direction"))
         scale = self.inertia_scale
-        if units is not None:
-            if units not in INERTIA_UNITS:
-                self.fail(f"{where}.units", f"'{units}' is not one of {sorted(INERTIA_UNITS)}")
-            scale = INERTIA_UNITS[units]
+        if value.get("units") is not None:
+            scale = self._unit(value["units"], f"{where}.units", "inertia")
         if rod_frame is None:
             self.fail(f"{where}.frame", f"frame '{frame}' is only valid on a link")
         if frame == "rod":
-            m = self.vector(self.require(value, "moments", where), f"{where}.moments") * scale
+            m = self.vector(self.require(value, "moments", where), f"{where}.moments", 3,
+                            "inertia", scale) * scale
             return rod_frame @ np.diag(m) @ rod_frame.T
         if frame == "reference_direction":
-            t = self.vector(self.require(value, "tensor", where), f"{where}.tensor", 6) * scale
+            t = self.vector(self.require(value, "tensor", where), f"{where}.tensor", 6,
+                            "inertia", scale) * scale
             ref = self.to_iso(self.vector(self.require(value, "reference_direction", where),
-                                          f"{where}.reference_direction"))
+                                          f"{where}.reference_direction", quantity="factor"))
             I_ref = self.T @ _tensor(t) @ self.T.T
             R = rotation_between(ref, rod_frame[:, 2])
             return R @ I_ref @ R.T
@@ -253,9 +236,7 @@ class _Parser:
         allowed = _TOP_KEYS | ({"_variant_of"} if "_variant_of" in raw else set())
         self.check_keys(raw, allowed, "")
         name = self.text(self.require(raw, "name", ""), "name")
-        template = self.text(self.require(raw, "template", ""), "template")
-        if template not in _TEMPLATES:
-            self.fail("template", f"'{template}' is not one of {sorted(_TEMPLATES)}")
+        template = self.text(self.require(raw, "template", ""), "template", choices=_TEMPLATES)
         mobility = self.number(self.require(raw, "mobility", ""), "mobility", positive=True)
         if mobility != int(mobility):
             self.fail("mobility", f"expected a whole number, got {mobility}")
@@ -264,19 +245,21 @@ class _Parser:
             self.fail("mobility", f"{mobility} contradicts template '{template}' "
                       f"(expects {_TEMPLATES[template]})")
         hp = self.require(raw, "hardpoints", "")
-        if not isinstance(hp, dict) or not hp:
+        self.mapping(hp, "hardpoints", example="name: [x, y, z]")
+        if not hp:
             self.fail("hardpoints", "expected a non-empty mapping of name: [x, y, z]")
         self.source_points = {k: self.vector(v, f"hardpoints.{k}") for k, v in hp.items()}
         self.points = {k: self.to_iso(v) for k, v in self.source_points.items()}
         guided = self.guided_body(self.require(raw, "guided_body", ""))
         links = self.links(self.require(raw, "links", ""), guided)
-        forces = self.forces(raw.get("force_elements") or [], guided, links)
+        forces = self.forces(self.sequence(raw.get("force_elements") or [], "force_elements",
+                                           what="force elements"), guided, links)
         rack = None
         steering = raw.get("steering")
         if steering is not None:
             self.check_keys(steering, {"rack_direction"}, "steering")
-            rack = self.T @ self.vector(self.require(steering, "rack_direction", "steering"),
-                                        "steering.rack_direction")
+            rack = self.direction(self.require(steering, "rack_direction", "steering"),
+                                  "steering.rack_direction")
             if np.linalg.norm(rack) < 1e-12:
                 self.fail("steering.rack_direction", "zero vector")
             rack = rack / np.linalg.norm(rack)
@@ -284,6 +267,10 @@ class _Parser:
             self.fail("steering.rack_direction", "missing although a link has steer: true")
         source = raw.get("source") or {}
         self.check_keys(source, _SOURCE_KEYS, "source")
+        for key, value in source.items():
+            self.text(value, f"source.{key}")
+        if raw.get("description") is not None:
+            self.text(raw["description"], "description")
         return SuspensionSpec(
             name=str(name), source_file=str(self.path), template=template,
             mobility=mobility, hardpoints=self.points, hardpoints_source=self.source_points,
@@ -298,35 +285,35 @@ class _Parser:
         where = "guided_body"
         self.check_keys(g, _GUIDED_KEYS, where)
         wheels = []
-        raw_wheels = self.require(g, "wheels", where)
-        if not isinstance(raw_wheels, list) or not raw_wheels:
-            self.fail(f"{where}.wheels", "expected a non-empty list")
+        raw_wheels = self.sequence(self.require(g, "wheels", where), f"{where}.wheels",
+                                   nonempty=True, what="wheels")
         for i, w in enumerate(raw_wheels):
             ww = f"{where}.wheels[{i}]"
             self.check_keys(w, _WHEEL_KEYS, ww)
-            side = self.text(self.require(w, "side", ww), f"{ww}.side")
-            if side not in ("left", "right"):
-                self.fail(f"{ww}.side", f"'{side}' is not 'left' or 'right'")
+            side = self.text(self.require(w, "side", ww), f"{ww}.side", choices=("left", "right"))
             sigma = 1.0 if side == "left" else -1.0
             c_name = self.point_name(self.require(w, "wheel_center", ww), f"{ww}.wheel_center")
-            a = self.T @ self.vector(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
+            a = self.direction(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
             if np.linalg.norm(a) < 1e-12:
                 self.fail(f"{ww}.spin_axis", "zero vector")
             a = a / np.linalg.norm(a)
             if sigma * a[1] <= 0:
                 self.fail(f"{ww}.spin_axis", "must point outboard")
             r = self.number(self.require(w, "loaded_radius", ww), f"{ww}.loaded_radius",
-                            positive=True) * self.scale
+                            "length", self.scale, positive=True)
             wheels.append(Wheel(side, sigma, c_name, self.points[c_name], a, r))
         masses = []
-        for i, m in enumerate(self.require(g, "mass_elements", where)):
+        raw_masses = self.sequence(self.require(g, "mass_elements", where),
+                                   f"{where}.mass_elements", what="mass elements")
+        for i, m in enumerate(raw_masses):
             mw = f"{where}.mass_elements[{i}]"
             self.check_keys(m, _MASS_KEYS, mw)
-            mass = self.number(self.require(m, "mass", mw), f"{mw}.mass", positive=True)
+            mass = self.number(self.require(m, "mass", mw), f"{mw}.mass", "mass", positive=True)
             com = self.point_ref(self.require(m, "com", mw), f"{mw}.com")
             I = self.inertia(self.require(m, "inertia", mw), f"{mw}.inertia")
             self.check_inertia(I, f"{mw}.inertia")
-            masses.append(MassElement(str(m.get("name", f"mass{i}")), mass, com, I))
+            mname = self.text(m["name"], f"{mw}.name") if "name" in m else f"mass{i}"
+            masses.append(MassElement(mname, mass, com, I))
         if not masses:
             self.fail(f"{where}.mass_elements", "empty")
         kingpin = None
@@ -346,8 +333,7 @@ class _Parser:
                           tuple(masses), kingpin, tap)
 
     def links(self, raw_links, guided):
-        if not isinstance(raw_links, list) or not raw_links:
-            self.fail("links", "expected a non-empty list")
+        self.sequence(raw_links, "links", nonempty=True, what="links")
         links, names = [], {guided.name, "ground"}
         for i, l in enumerate(raw_links):
             where = f"links[{i}]"
@@ -357,9 +343,7 @@ class _Parser:
             if name in names:
                 self.fail(f"{where}.name", "duplicate body name")
             names.add(name)
-            kind = self.text(self.require(l, "type", where), f"{where}.type")
-            if kind not in LINK_TYPES:
-                self.fail(f"{where}.type", f"'{kind}' is not one of {list(LINK_TYPES)}")
+            kind = self.text(self.require(l, "type", where), f"{where}.type", choices=LINK_TYPES)
             chassis = self._names(self.require(l, "chassis", where), f"{where}.chassis",
                                   _CHASSIS_COUNT[kind], kind)
             guided_pts = self._names(self.require(l, "guided", where), f"{where}.guided",
@@ -398,13 +382,12 @@ class _Parser:
             if length < _MIN_LINK_LENGTH:
                 self.fail(f"{where}", f"zero length ({length:.3g} m) between "
                           f"{chassis[0]} and {guided_pts[0]}")
-            mass = self.number(self.require(l, "mass", where), f"{where}.mass", positive=True)
+            mass = self.number(self.require(l, "mass", where), f"{where}.mass", "mass",
+                               positive=True)
             com = self.point_ref(l["com"], f"{where}.com") if "com" in l else default_com
             I = self.inertia(self.require(l, "inertia", where), f"{where}.inertia", rod_frame)
             self.check_inertia(I, f"{where}.inertia")
-            steer = l.get("steer", False)
-            if not isinstance(steer, bool):
-                self.fail(f"{where}.steer", "expected true or false")
+            steer = self.flag(l.get("steer", False), f"{where}.steer")
             if steer and kind != "SS":
                 self.fail(f"{where}.steer", "only an SS rod can sit on the steering rack")
             top = l.get("top_mount", "universal")
@@ -417,7 +400,8 @@ class _Parser:
     def _names(self, value, where, n, kind):
         names = [value] if isinstance(value, str) else value
         if not isinstance(names, list) or len(names) != n:
-            self.fail(where, f"a {kind} link needs {n} point name(s), got {value!r}")
+            self.fail(where, f"a {kind} link needs {n} point name(s), "
+                      f"got {describe_value(value)}")
         return tuple(self.point_name(v, f"{where}[{i}]" if n > 1 else where)
                      for i, v in enumerate(names))
 
@@ -429,9 +413,7 @@ class _Parser:
             self.check_keys(f, _FORCE_KEYS, where)
             name = self.text(self.require(f, "name", where), f"{where}.name")
             where = f"force_elements[{i}] '{name}'"
-            kind = self.text(self.require(f, "type", where), f"{where}.type")
-            if kind not in FORCE_TYPES:
-                self.fail(f"{where}.type", f"'{kind}' is not one of {list(FORCE_TYPES)}")
+            kind = self.text(self.require(f, "type", where), f"{where}.type", choices=FORCE_TYPES)
             extra = set(f) - {"name", "type"} - _FORCE_FIELDS[kind]
             if extra:
                 self.fail(f"{where}.{sorted(extra)[0]}", f"not used by a '{kind}' element; "
@@ -442,7 +424,8 @@ class _Parser:
                 if not match or match[0].type != "SC":
                     self.fail(f"{where}.link", f"'{link}' is not an SC link")
                 k = self.number(self.require(f, "stiffness", where), f"{where}.stiffness",
-                                nonnegative=True) * self.scale
+                                "torsional_stiffness", self.unit_scale["torsional_stiffness"],
+                                nonnegative=True, unit_text=self.units["torsional_stiffness"])
                 out.append(ForceElement(name, kind, link=link, stiffness=k))
                 continue
             chassis = self.point_name(self.require(f, "chassis", where), f"{where}.chassis")
@@ -453,12 +436,14 @@ class _Parser:
             k = L0 = c = 0.0
             if kind in ("spring", "spring_damper"):
                 k = self.number(self.require(f, "stiffness", where), f"{where}.stiffness",
-                                nonnegative=True) / self.scale
+                                "stiffness", self.unit_scale["stiffness"], nonnegative=True,
+                                unit_text=self.units["stiffness"])
                 L0 = self.number(self.require(f, "free_length", where), f"{where}.free_length",
-                                 positive=True) * self.scale
+                                 "length", self.scale, positive=True)
             if kind in ("damper", "spring_damper"):
                 c = self.number(self.require(f, "damping", where), f"{where}.damping",
-                                nonnegative=True) / self.scale
+                                "damping", self.unit_scale["damping"], nonnegative=True,
+                                unit_text=self.units["damping"])
             if np.linalg.norm(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
                 self.fail(where, "zero length between its end points")
             out.append(ForceElement(name, kind, chassis, body, point, None, k, L0, c))

@@ -4,11 +4,15 @@ A parameter file is YAML with these top-level keys:
 
     scheme:      one of SCHEMES (kunchev_fig1 ... kunchev_fig6, quarter_car)
     units:       must be "SI" (kg, m, s, N, N/m, N*s/m, kg*m^2)
-    base:        optional file name (same folder) whose parameters and sources
-                 are loaded first and then overridden
+    extends:     optional base file (beside this one, or a shipped name) whose
+                 parameters and sources are loaded first and then overridden;
+                 ``base`` is accepted as an alias (the key of older files)
     description: free text
     sources:     mapping tag -> bibliographic reference
-    parameters:  mapping symbol -> number, or -> {value, source, note}
+    parameters:  mapping symbol -> number (SI), or -> {value, source, note,
+                 unit}; ``unit`` is any unit of the symbol's quantity in
+                 drake_susp.core.units (e.g. ``N/mm`` for a stiffness), and
+                 the value is converted to SI
     layout:      (Fig. 5 only) seat_rows: [front|rear, ...],
                  seat_sides: [left|right, ...], one entry per seat
 
@@ -26,9 +30,11 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
 from drake_susp.core.errors import SuspensionDataError
+from drake_susp.core.schema import Checker, describe_value
+from drake_susp.core.units import UNITS, to_si
+from drake_susp.core.yamlio import (INHERIT_ALIASES, INHERIT_KEY, read_with_extends,
+                                    resolve_data_file, shipped_names)
 
 __all__ = [
     "SCHEMES",
@@ -160,7 +166,12 @@ COORDINATES = {
     "quarter_car": ("z_s", "z_u"),
 }
 
-_TOP_KEYS = {"scheme", "units", "base", "description", "sources", "parameters", "layout"}
+_TOP_KEYS = {"scheme", "units", "description", "sources", "parameters", "layout",
+             INHERIT_KEY, *INHERIT_ALIASES}
+_KIND = "vehicles"
+#: Lengths that are the distance between two distinct points of a model
+#: (arm lengths, lines of action): zero is a degenerate link, refused.
+_NONZERO_LENGTHS = {"bkf", "bkb", "Lkb"}
 
 
 @dataclass
@@ -225,63 +236,40 @@ def seat_position(values, seat):
 
 
 def shipped_vehicle_names():
-    """Names of the parameter files shipped in drake_susp/data/vehicles."""
-    return sorted(p.stem for p in DATA_DIR.glob("*.yaml") if not p.stem.endswith("_base"))
+    """Names of the parameter files shipped in drake_susp/data/vehicles
+    (base files, ``*_base``, left out)."""
+    return shipped_names(_KIND, hidden_suffix="_base")
 
 
 def resolve_vehicle_file(name_or_path):
     """A shipped model name (e.g. 'kunchev_fig1') or a path -> Path."""
-    p = Path(str(name_or_path))
-    if p.suffix in (".yaml", ".yml") or p.exists():
-        if not p.is_file():
-            raise SuspensionDataError(p, "file", "no such parameter file")
-        return p
-    shipped = DATA_DIR / f"{name_or_path}.yaml"
-    if shipped.is_file():
-        return shipped
-    raise SuspensionDataError(
-        name_or_path, "model",
-        f"not a file and not a shipped model (shipped: {', '.join(shipped_vehicle_names())})")
+    return resolve_data_file(name_or_path, _KIND, listed=shipped_vehicle_names())
 
 
-def _read_yaml(path):
-    try:
-        raw = yaml.safe_load(Path(path).read_text())
-    except yaml.YAMLError as exc:
-        raise SuspensionDataError(path, "yaml", f"cannot parse: {str(exc).splitlines()[0]}")
-    except OSError as exc:
-        raise SuspensionDataError(path, "file", f"cannot read: {exc.strerror}")
-    if not isinstance(raw, dict):
-        raise SuspensionDataError(path, "yaml", "top level must be a mapping")
-    return raw
-
-
-def _merged_raw(path, depth=0):
-    raw = _read_yaml(path)
-    unknown = set(raw) - _TOP_KEYS
-    if unknown:
-        raise SuspensionDataError(path, sorted(unknown)[0], "unknown top-level key")
-    if raw.get("units") != "SI":
-        raise SuspensionDataError(path, "units", f"must be 'SI', got {raw.get('units')!r}")
-    params = raw.get("parameters") or {}
-    if not isinstance(params, dict):
-        raise SuspensionDataError(path, "parameters", "must be a mapping")
+def _merged_raw(path):
+    """The file's chain of ``extends`` merged, base first."""
     merged = {"parameters": {}, "sources": {}, "layout": {}, "inherited": set()}
-    if raw.get("base"):
-        if depth > 4:
-            raise SuspensionDataError(path, "base", "base files nested too deeply")
-        base_path = Path(path).parent / str(raw["base"])
-        if not base_path.is_file():
-            raise SuspensionDataError(path, "base", f"base file {raw['base']!r} not found")
-        merged = _merged_raw(base_path, depth + 1)
-        merged["inherited"] = set(merged["parameters"])
-    merged["inherited"] -= {str(k) for k in params}
-    merged["parameters"].update(params)
-    merged["sources"].update(raw.get("sources") or {})
-    merged["layout"].update(raw.get("layout") or {})
-    for key in ("scheme", "description"):
-        if key in raw:
-            merged[key] = raw[key]
+    for i, (file, raw) in enumerate(read_with_extends(path, _KIND)):
+        check = Checker(file)
+        check.mapping(raw, "", _TOP_KEYS)
+        if raw.get("units") != "SI":
+            check.fail("units", f"must be 'SI', got {describe_value(raw.get('units'))} (a "
+                       "parameter may name its own unit: {value: 30, unit: N/mm})")
+        params = check.mapping(raw.get("parameters") or {}, "parameters")
+        sources = check.mapping(raw.get("sources") or {}, "sources")
+        for key, value in sources.items():
+            check.text(value, f"sources.{key}")
+        layout = check.mapping(raw.get("layout") or {}, "layout",
+                               {"seat_rows", "seat_sides"})
+        if i > 0:
+            merged["inherited"] = set(merged["parameters"])
+        merged["inherited"] -= set(params)
+        merged["parameters"].update(params)
+        merged["sources"].update(sources)
+        merged["layout"].update(layout)
+        for key in ("scheme", "description"):
+            if key in raw:
+                merged[key] = raw[key]
     merged["units"] = "SI"
     return merged
 
@@ -299,34 +287,42 @@ def load_vehicle_parameters(name_or_path):
     return vehicle_parameters_from_dict(raw, source=str(path), inherited=inherited)
 
 
-def _number(source, key, entry):
-    value = entry.get("value") if isinstance(entry, dict) else entry
+def _number(source, key, entry, unit, rule):
+    """SI value of parameter ``key`` (declared ``unit``, sign ``rule``) from
+    its file entry: a number, or {value, source, note, unit}."""
+    check = Checker(source)
+    value, given_unit = entry, unit
     if isinstance(entry, dict):
-        extra = set(entry) - {"value", "source", "note", "unit"}
-        if extra:
-            raise SuspensionDataError(source, key, f"unknown entry key {sorted(extra)[0]!r}")
-        if "unit" in entry and entry["unit"] != SYMBOLS.get(key, ("",))[0] and key in SYMBOLS:
-            raise SuspensionDataError(
-                source, key, f"unit {entry['unit']!r} given, expected {SYMBOLS[key][0]!r} (SI)")
+        check.mapping(entry, key, {"value", "source", "note", "unit"}, required=("value",))
+        for k in ("source", "note"):
+            if entry.get(k) is not None:
+                check.text(entry[k], f"{key}.{k}")
+        value = entry["value"]
+        if "unit" in entry:
+            given_unit = check.text(entry["unit"], f"{key}.unit", example=unit)
     if isinstance(value, str):
         try:                        # PyYAML reads 1.0e6 (no sign after e) as a string
             value = float(value.strip())
         except ValueError:
-            raise SuspensionDataError(source, key,
-                                      f"value must be a number, got {value!r}") from None
+            check.fail(key, f"value must be a number, got {describe_value(value)}")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise SuspensionDataError(source, key, f"value must be a number, got {value!r}")
-    value = float(value)
-    if value != value or value in (float("inf"), float("-inf")):
-        raise SuspensionDataError(source, key, "value must be finite")
-    return value
-
-
-def _check_rule(source, key, value, rule):
+        check.fail(key, f"value must be a number, got {describe_value(value)}")
+    quantity = UNITS[unit][1]
+    try:
+        scale = to_si(1.0, given_unit, quantity)
+    except ValueError as exc:
+        check.fail(f"{key}.unit", f"{exc} (the unit of {key} is {unit!r} in SI)")
+    if isinstance(value, float) and value != value or value in (float("inf"), float("-inf")):
+        check.fail(key, "value must be finite")
+    value = check.number(value, key, quantity, scale, unit_text=given_unit)
     if rule == _POSITIVE and not value > 0.0:
-        raise SuspensionDataError(source, key, f"must be > 0, got {value:g}")
+        check.fail(key, f"must be > 0, got {value:g}")
     if rule == _NONNEG and value < 0.0:
-        raise SuspensionDataError(source, key, f"must be >= 0, got {value:g}")
+        check.fail(key, f"must be >= 0, got {value:g}")
+    if key in _NONZERO_LENGTHS and value == 0.0:
+        check.fail(key, "must be > 0: a zero-length arm is degenerate (zero-length links are "
+                   "refused everywhere)")
+    return value
 
 
 def _used_by(scheme, key):
@@ -342,27 +338,28 @@ def vehicle_parameters_from_dict(raw, source="<memory>", inherited=()):
     unless it is listed in ``inherited`` (keys that came from a base file):
     those are dropped silently, so they appear neither in ``values`` nor in
     the report."""
+    check = Checker(source)
     scheme = raw.get("scheme")
+    if not isinstance(scheme, str):
+        check.fail("scheme", f"expected a scheme name such as 'quarter_car', "
+                   f"got {describe_value(scheme)}")
     if scheme not in SCHEMES:
-        raise SuspensionDataError(
-            source, "scheme", f"unknown scheme {scheme!r} (known: {', '.join(SCHEMES)})")
-    params = raw.get("parameters") or {}
+        check.fail("scheme", f"unknown scheme {scheme!r} (known: {', '.join(SCHEMES)})")
+    params = check.mapping(raw.get("parameters") or {}, "parameters")
     values, sources, seat_values = {}, {}, {}
     for key, entry in params.items():
-        key = str(key)
         m = _SEAT_RE.match(key)
         if key in SYMBOLS:
-            rule = SYMBOLS[key][1]
+            unit, rule = SYMBOLS[key][:2]
         elif m:
-            rule = SEAT_SYMBOLS[m.group(1)][1]
+            unit, rule = SEAT_SYMBOLS[m.group(1)][:2]
         else:
             raise SuspensionDataError(source, key, "unknown parameter key")
         if not _used_by(scheme, key):
             if key in inherited:
                 continue
             raise SuspensionDataError(source, key, f"not used by scheme {scheme}; remove it")
-        value = _number(source, key, entry)
-        _check_rule(source, key, value, rule)
+        value = _number(source, key, entry, unit, rule)
         if m and key not in SYMBOLS:
             seat_values[key] = value
         else:
@@ -374,11 +371,14 @@ def vehicle_parameters_from_dict(raw, source="<memory>", inherited=()):
             raise SuspensionDataError(source, key, f"missing (required by {scheme})")
     seats = []
     if scheme == "kunchev_fig5":
-        seats = _seats(source, seat_values, raw.get("layout") or {})
+        seats = _seats(source, seat_values, check.mapping(raw.get("layout") or {}, "layout"))
         for i, s in enumerate(seats, start=1):
             for prefix in SEAT_SYMBOLS:
                 values[f"{prefix}{i}"] = s[prefix]
-    refs = {str(k): str(v) for k, v in (raw.get("sources") or {}).items()}
+    refs = {k: check.text(v, f"sources.{k}")
+            for k, v in check.mapping(raw.get("sources") or {}, "sources").items()}
+    if raw.get("description") is not None:
+        check.text(raw["description"], "description")
     return VehicleParameters(scheme=scheme, values=values, sources=sources, references=refs,
                              seats=seats, path=str(source),
                              description=str(raw.get("description", "")).strip())
@@ -393,8 +393,9 @@ def _seats(source, seat_values, layout):
     unknown = set(layout) - {"seat_rows", "seat_sides"}
     if unknown:
         raise SuspensionDataError(source, f"layout.{sorted(unknown)[0]}", "unknown layout key")
-    rows = list(layout.get("seat_rows") or [])
-    sides = list(layout.get("seat_sides") or [])
+    check = Checker(source)
+    rows = check.sequence(layout.get("seat_rows") or [], "layout.seat_rows", what="rows")
+    sides = check.sequence(layout.get("seat_sides") or [], "layout.seat_sides", what="sides")
     seats = []
     for i in numbers:
         seat = {}

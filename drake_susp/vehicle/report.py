@@ -8,6 +8,7 @@ import json
 
 import numpy as np
 
+from drake_susp.core.tables import to_jsonable
 from drake_susp.vehicle.modes import ENERGY_CATEGORIES
 
 __all__ = [
@@ -137,41 +138,38 @@ def _check_json(chk):
                                       "difference"), d)) for d in chk.differences]}
 
 
-def _nan_to_none(x):
-    x = float(x)
-    return None if np.isnan(x) else x
-
-
 def modal_result_json(result, ride=None):
-    """JSON-ready dict. Keys: frequencies_hz, damping_ratios, modes,
-    coordinates, M, K, B, parameters, plus frequencies_elastic_hz (f_n from
-    K_elastic alone), damped_frequencies_hz, K_elastic,
-    K_geometric, equilibrium_residual, closed_form, ride (if given)."""
+    """JSON-ready dict (non-finite numbers become null, by
+    drake_susp.core.tables.to_jsonable). Keys: frequencies_hz,
+    damping_ratios, modes, coordinates, M, K, B, parameters, plus
+    frequencies_elastic_hz (f_n from K_elastic alone),
+    damped_frequencies_hz, K_elastic, K_geometric, equilibrium_residual,
+    closed_form, ride (if given)."""
     r = result
     modes = []
     for k in range(r.num_dof):
         modes.append({
             "index": k + 1,
-            "frequency_hz": float(r.frequencies_hz[k]),
-            "damped_frequency_hz": float(r.damped_frequencies_hz[k]),
-            "damping_ratio": _nan_to_none(r.damping_ratios[k]),
-            "eigenvalue": [float(r.eigenvalues[k].real), float(r.eigenvalues[k].imag)],
+            "frequency_hz": r.frequencies_hz[k],
+            "damped_frequency_hz": r.damped_frequencies_hz[k],
+            "damping_ratio": r.damping_ratios[k],
+            "eigenvalue": [r.eigenvalues[k].real, r.eigenvalues[k].imag],
             "dominant_coordinate": r.dominant_coordinates[k],
             "label": r.labels[k],
-            "energy_shares": {c: float(v) for c, v in r.energy_shares[k].items()},
-            "shape": [float(x) for x in r.mode_shapes[:, k]],
+            "energy_shares": dict(r.energy_shares[k]),
+            "shape": r.mode_shapes[:, k],
         })
     out = {
         "model": r.model, "scheme": r.scheme, "units": "SI",
         "coordinates": list(r.coordinates),
-        "frequencies_hz": [float(f) for f in r.frequencies_hz],
-        "frequencies_elastic_hz": [float(f) for f in r.frequencies_elastic_hz],
-        "damped_frequencies_hz": [float(f) for f in r.damped_frequencies_hz],
-        "damping_ratios": [_nan_to_none(z) for z in r.damping_ratios],
+        "frequencies_hz": r.frequencies_hz,
+        "frequencies_elastic_hz": r.frequencies_elastic_hz,
+        "damped_frequencies_hz": r.damped_frequencies_hz,
+        "damping_ratios": r.damping_ratios,
         "modes": modes,
-        "M": r.M.tolist(), "K": r.K.tolist(), "B": r.B.tolist(),
-        "K_elastic": r.K_elastic.tolist(), "K_geometric": r.K_geometric.tolist(),
-        "parameters": {k: float(v) for k, v in r.parameters.items()},
+        "M": r.M, "K": r.K, "B": r.B,
+        "K_elastic": r.K_elastic, "K_geometric": r.K_geometric,
+        "parameters": dict(r.parameters),
         "parameter_sources": dict(r.parameter_sources),
         "equilibrium_residual": r.equilibrium_residual,
         "closed_form": {"paper_assumptions": _check_json(r.closed_form),
@@ -180,6 +178,7 @@ def modal_result_json(result, ride=None):
     if ride is not None:
         out["ride"] = {"road_class": ride.road_class, "speed": ride.speed, "rms": ride.rms,
                        "units": ride.units}
+    out = to_jsonable(out)
     json.dumps(out)  # fail here, not half way through a file, if not serialisable
     return out
 

@@ -16,7 +16,7 @@ from drake_susp.vehicle.params import DATA_DIR
 
 def _write(tmp_path, edit, base="kunchev_fig2"):
     raw = yaml.safe_load((DATA_DIR / f"{base}.yaml").read_text())
-    raw["base"] = str(DATA_DIR / raw["base"])
+    raw["extends"] = str(DATA_DIR / raw["extends"])
     edit(raw.setdefault("parameters", {}) if raw.get("parameters") is not None else raw, raw)
     path = tmp_path / "car.yaml"
     path.write_text(yaml.safe_dump(raw))
@@ -37,7 +37,7 @@ def test_shipped_models():
     (lambda p, r: p.update(crf=-1.0), "crf", "must be >= 0"),
     (lambda p, r: p.update(bogus=1.0), "bogus", "unknown parameter key"),
     (lambda p, r: r.update(units="mm"), "units", "SI"),
-    (lambda p, r: r.update(base=None, parameters={"m0": 1000.0}), "g", "missing"),
+    (lambda p, r: r.update(extends=None, parameters={"m0": 1000.0}), "g", "missing"),
     # arm CG on the pivot axis with no inertia about it: both parameters named
     (lambda p, r: p.update(Jpxf=1e-20, Lmpf=0.0), "Jpxf, Lmpf", "singular mass matrix"),
     # the compressed tyre column T/Lgz destabilises; Lgz is the parameter to raise
@@ -68,7 +68,7 @@ def test_bad_input_is_one_line_exit_2_and_no_report(tmp_path, capsys, edit, fiel
 def test_missing_parameter_names_file_and_key(tmp_path):
     path = _write(tmp_path, lambda p, r: None)
     raw = yaml.safe_load(path.read_text())
-    raw["base"] = None
+    raw["extends"] = None
     base = yaml.safe_load((DATA_DIR / "kunchev_base.yaml").read_text())["parameters"]
     base.pop("cgz")
     for unused in ("cgy", "ct", "Lgy"):       # Fig. 6 only: an error in a Fig. 2 file

@@ -2,7 +2,7 @@
 # arms. q = (z0, phi0, psi0, phi1, phi2, psi3, psi4), 7 DOF.
 scheme: kunchev_fig1
 units: SI
-base: kunchev_base.yaml
+extends: kunchev_base.yaml
 description: >
   Fig. 1 car: front transverse arms, rear trailing arms. Same vehicle as the
   base set; the trailing arms pivot 0.45 m ahead of the rear axle.

@@ -3,7 +3,7 @@
 # III cells of the combined matrices put phi3 sixth and z3 seventh).
 scheme: kunchev_fig3
 units: SI
-base: kunchev_base.yaml
+extends: kunchev_base.yaml
 description: >
   Fig. 3 car: rear rigid beam axle. For this scheme bkb is the half track,
   Lcb and Lsb are distances of the spring seats and anti-roll bar links from

@@ -2,7 +2,7 @@
 # q = (z0, phi0, psi0, phi1, phi2, psi3, psi4, zd, phid, psid), 10 DOF.
 scheme: kunchev_fig4
 units: SI
-base: kunchev_fig1.yaml
+extends: kunchev_fig1.yaml
 description: >
   Fig. 1 car with the power unit (engine + gearbox) as a separate mass on
   four elastic mounts. The sprung mass and its inertias are reduced by the

@@ -4,7 +4,7 @@
 # row and column.
 scheme: kunchev_fig5
 units: SI
-base: kunchev_fig1.yaml
+extends: kunchev_fig1.yaml
 description: >
   Fig. 1 car with three occupied seats as separate masses: the paper's
   seat 1 at (Ldf, +bd1), seat 2 at (Ldf, -bd2), seat 3 at (-Ldb, -bd3)

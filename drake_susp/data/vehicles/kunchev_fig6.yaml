@@ -4,6 +4,6 @@
 # z1, z2, z3, z4, y1, y2, y3, y4), 17 DOF.
 scheme: kunchev_fig6
 units: SI
-base: kunchev_base.yaml
+extends: kunchev_base.yaml
 description: Fig. 2 car with elastic arm bushings and lateral tyre compliance.
 parameters: {}
