@@ -125,8 +125,8 @@ class _Probe:
                     kin.points(g).add(name, cp[name])
         if gb.track_alteration_point:
             kin.points(g).add(gb.track_alteration_point, cp[gb.track_alteration_point])
-        for name, bA, pA, bB, pB, kind in model.springs:
-            kin.points(bB).add(f"{name}_end", pB)
+        for s in model.springs:
+            kin.points(s.body_B).add(f"{s.name}_end", s.p_BQ)
         self.rack_rhs = None
         if model.rack_index is not None and not gb.kingpin:
             self.rack_rhs = np.zeros(closure.n_rows)
@@ -192,11 +192,11 @@ class _Probe:
             out["omega_steer"] = axes_rate(R, [vel(g, n, "V_steer")
                                             for n in AXIS_POINTS])
             out["vW_steer"] = vel(g, w.center_point, "V_steer")
-        for name, bA, pA, bB, pB, kind in self.model.springs:
-            u = pos(bB, f"{name}_end") - pA
+        for s in self.model.springs:
+            u = pos(s.body_B, f"{s.name}_end") - s.p_AP
             length = np.linalg.norm(u, axis=1)
-            out[f"len_{name}"] = length
-            out[f"rate_{name}"] = np.sum(u * vel(bB, f"{name}_end"), axis=1) / length
+            out[f"len_{s.name}"] = length
+            out[f"rate_{s.name}"] = np.sum(u * vel(s.body_B, f"{s.name}_end"), axis=1) / length
         out["residual"] = raw["residual"]
         out["rcond"] = raw["rcond"]
         return out
@@ -219,24 +219,23 @@ class SpringLengthRow:
     model has no spring: ``bool(row)`` is False)."""
 
     def __init__(self, model, kin):
-        self.spring = next((s for s in model.springs if s[5] == "spring"), None)
+        self.spring = next((s for s in model.springs if s.is_spring), None)
         if self.spring is not None:
-            name, bA, pA, bB, pB, kind = self.spring
-            kin.points(bB).add(f"{name}_end", pB)
+            kin.points(self.spring.body_B).add(f"{self.spring.name}_end", self.spring.p_BQ)
 
     def __bool__(self):
         return self.spring is not None
 
     def driver(self):
         """A 'length' Driver holding this spring at its current length."""
-        name, bA, pA, bB, pB, kind = self.spring
-        return Driver(f"{name}_length", "length", bB, f"{name}_end", p_B=tuple(pB),
-                      anchor=tuple(pA))
+        s = self.spring
+        return Driver(f"{s.name}_length", "length", s.body_B, f"{s.name}_end",
+                      p_B=tuple(s.p_BQ), anchor=tuple(s.p_AP))
 
     def evaluate_row(self, kin):
         """d(length)/dv at the pose held in ``kin`` (after an update)."""
-        name, bA, pA, bB, pB, kind = self.spring
-        return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
+        s = self.spring
+        return line_length(kin, kin.gid(s.body_B, f"{s.name}_end"), s.p_AP)[1]
 
 
 def _corner_columns(raw, spec, model, steer=False):
@@ -296,12 +295,12 @@ def _corner_columns(raw, spec, model, steer=False):
     if "track_point" in raw:
         cols["track_alteration_mm"] = sigma * (raw["track_point"][:, 1]
                                                - raw["track_point"][i0, 1]) * 1e3
-    kinds = [s[5] for s in model.springs]
-    for name, bA, pA, bB, pB, kind in model.springs:
-        cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
+    kinds = ["spring" if s.is_spring else "damper" for s in model.springs]
+    for s, kind in zip(model.springs, kinds):
+        cols[f"{s.name}_length_mm"] = raw[f"len_{s.name}"] * 1e3
         if not steer:
-            label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
-            cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
+            label = kind if kinds.count(kind) == 1 else s.name    # e.g. spring_motion_ratio
+            cols[f"{label}_motion_ratio"] = raw[f"rate_{s.name}"]
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols

@@ -114,19 +114,19 @@ def MakeRoadInputModel(linear_model):
             names.append(name)
             units.append(unit)
     for s in vp.layout.springs:
-        if s.kind == "spring":
+        if s.role == "spring":
             g = spring_length_gradient(vp, ctx, s)[vp.q_index]
             rows.append(np.concatenate([-g, np.zeros(n)]))
             drows.append(np.zeros(2 * nw))
             names.append(f"travel_{s.name.split('_')[-1]}")
             units.append("m")
     for s in vp.layout.springs:
-        if s.kind == "tyre":
+        if s.role == "tyre":
             g = spring_length_gradient(vp, ctx, s)[vp.q_index]
             k = lm.wheels.index(s.wheel)
             d = np.zeros(2 * nw)
-            d[k], d[nw + k] = s.stiffness, s.damping
-            rows.append(np.concatenate([-s.stiffness * g, -s.damping * g]))
+            d[k], d[nw + k] = s.stiffness_N_per_m, s.damping_N_s_per_m
+            rows.append(np.concatenate([-s.stiffness_N_per_m * g, -s.damping_N_s_per_m * g]))
             drows.append(d)
             names.append(f"tyre_load_{s.wheel}")
             units.append("N")

@@ -8,7 +8,7 @@ from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
                                     RigidBody, RotationalInertia, RpyFloatingJoint,
                                     SpatialInertia, UniversalJoint, WeldJoint)
 
-from drake_susp.suspension.topology import GROUND, MakeTopology
+from drake_susp.suspension.topology import MakeTopology
 
 __all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
 
@@ -62,12 +62,12 @@ def AddSuspension(plant, topology, model_instance=None):
     for s in topology.springs:
         plant.AddForceElement(LinearSpringDamper(
             bodies[s.body_A], s.p_AP, bodies[s.body_B], s.p_BQ,
-            s.free_length, s.stiffness, s.damping))
+            s.free_length_m, s.stiffness_N_per_m, s.damping_N_s_per_m))
     for t in topology.top_mount_springs:
-        F = frame(GROUND, t.X_GF, f"{t.name}_F")
         plant.AddForceElement(LinearBushingRollPitchYaw(
-            F, bodies[t.strut].body_frame(), [t.stiffness, t.stiffness, 0.0], [0.0, 0.0, 0.0],
-            [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]))
+            frame(t.body_A, t.X_AF, f"{t.name}_F"), frame(t.body_B, t.X_BM, f"{t.name}_M"),
+            list(t.torque_stiffness_N_m_per_rad), list(t.torque_damping_N_m_s_per_rad),
+            list(t.force_stiffness_N_per_m), list(t.force_damping_N_s_per_m)))
     return bodies
 
 

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_susp.core.errors import SuspensionDataError
 from drake_susp.core.geometry import frame_with_z, rotation_between, rs_arm_frame
 from drake_susp.core.schema import Checker, describe_value
 from drake_susp.core.units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix, derived_unit, to_si

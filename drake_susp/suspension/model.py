@@ -24,7 +24,8 @@ class SuspensionModel:
     Attributes: ``spec`` (SuspensionSpec, SI/ISO), ``plant`` (finalized
     MultibodyPlant), ``context``, ``balls`` (loop closures), ``guided``
     (guided-body name), ``q_design`` (the plant's design configuration
-    guess), ``springs`` (list of (name, body_A, p_AP, body_B, p_BQ, kind)),
+    guess), ``springs`` (tuple of :class:`drake_susp.core.elements.SpringDamper`,
+    chassis end on the ground body),
     ``carrier_points`` (name -> point in the guided-body frame [m]),
     ``body_points`` (body -> name -> point in body frame [m], for drawing)."""
 
@@ -34,7 +35,7 @@ class SuspensionModel:
         self.context = plant.CreateDefaultContext()
         self.balls = [BallDef(b.name, b.link, b.body_A, np.asarray(b.p_AP, float), b.body_B,
                               np.asarray(b.p_BQ, float)) for b in balls]
-        self.springs = springs
+        self.springs = tuple(springs)
         self.body_points = body_points
         self.guided = spec.guided.name
         self.carrier_points = body_points[self.guided]
@@ -110,8 +111,6 @@ def MakeSuspensionModel(model, time_step=1e-3):
     SuspensionModel on a discrete (SAP) plant with ball constraints."""
     spec = model if isinstance(model, SuspensionSpec) else load_suspension(model)
     plant, topology = MakeSuspensionPlant(spec, time_step=time_step)
-    springs = [(s.name, s.body_A, s.p_AP, s.body_B, s.p_BQ,
-                "spring" if s.stiffness > 0 else "damper") for s in topology.springs]
     body_points = {b.name: dict(b.points) for b in topology.bodies}
-    return SuspensionModel(spec, plant, topology.balls, springs, body_points,
+    return SuspensionModel(spec, plant, topology.balls, topology.springs, body_points,
                            np.zeros(plant.num_positions()), "builder")

@@ -46,7 +46,7 @@ from pydrake.math import RotationMatrix
 from drake_susp.core.io import write_text_atomic
 from drake_susp.suspension.loader import load_suspension, resolve_model_path, shipped_models
 from drake_susp.suspension.spec import SuspensionSpec
-from drake_susp.suspension.topology import GROUND, MakeTopology
+from drake_susp.suspension.topology import MakeTopology
 
 __all__ = ["MakeSdfString", "WriteSdf", "sdf_dir", "shipped_sdf_path", "main",
            "SDF_VERSION", "DRAKE_XMLNS"]
@@ -148,8 +148,8 @@ def MakeSdfString(topology, spec):
         out.extend(_joint(j))
     for t in topology.top_mount_springs:
         frame = f"{t.name}_F"
-        out.append(f'    <frame name="{frame}" attached_to="{GROUND}">')
-        out.append(f"      {_pose(t.X_GF, GROUND)}")
+        out.append(f'    <frame name="{frame}" attached_to="{t.body_A}">')
+        out.append(f"      {_pose(t.X_AF, t.body_A)}")
         out.append("    </frame>")
     for c in topology.balls:
         out += _block("drake:ball_constraint", {"name": c.name, "link": c.link},
@@ -163,17 +163,17 @@ def MakeSdfString(topology, spec):
                       [(f"{tag}_{key}", value) for key, value in (
                           ("body_A", sd.body_A), ("body_B", sd.body_B),
                           ("p_AP", _vec(sd.p_AP)), ("p_BQ", _vec(sd.p_BQ)),
-                          ("free_length", _num(sd.free_length)),
-                          ("stiffness", _num(sd.stiffness)), ("damping", _num(sd.damping)))])
+                          ("free_length", _num(sd.free_length_m)),
+                          ("stiffness", _num(sd.stiffness_N_per_m)),
+                          ("damping", _num(sd.damping_N_s_per_m)))])
     for t in topology.top_mount_springs:
-        k = _num(t.stiffness)
         out += _block("drake:linear_bushing_rpy", {"name": t.name},
                       [("drake:bushing_frameA", f"{t.name}_F"),
-                       ("drake:bushing_frameC", t.strut),
-                       ("drake:bushing_torque_stiffness", f"{k} {k} 0"),
-                       ("drake:bushing_torque_damping", "0 0 0"),
-                       ("drake:bushing_force_stiffness", "0 0 0"),
-                       ("drake:bushing_force_damping", "0 0 0")])
+                       ("drake:bushing_frameC", t.body_B),
+                       ("drake:bushing_torque_stiffness", _vec(t.torque_stiffness_N_m_per_rad)),
+                       ("drake:bushing_torque_damping", _vec(t.torque_damping_N_m_s_per_rad)),
+                       ("drake:bushing_force_stiffness", _vec(t.force_stiffness_N_per_m)),
+                       ("drake:bushing_force_damping", _vec(t.force_damping_N_s_per_m))])
     out.append("  </model>")
     out.append("</sdf>")
     return "\n".join(out) + "\n"

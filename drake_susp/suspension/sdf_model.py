@@ -29,7 +29,8 @@ from drake_susp.suspension.loader import load_suspension, shipped_models
 from drake_susp.suspension.model import SuspensionModel
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.spec import SuspensionSpec
-from drake_susp.suspension.topology import GROUND, BallDef, MakeTopology, SpringDamperDef
+from drake_susp.core.elements import SpringDamper
+from drake_susp.suspension.topology import GROUND, BallDef, MakeTopology
 
 __all__ = ["LoadSdfSuspensionModel", "read_sdf_constraints", "SdfSuspensionModel"]
 
@@ -40,7 +41,7 @@ def read_sdf_constraints(sdf_path):
     """Ball constraints and linear spring-dampers of an SDFormat file, read
     from its XML.  Returns (balls, springs): lists of
     :class:`~drake_susp.suspension.topology.BallDef` and
-    :class:`~drake_susp.suspension.topology.SpringDamperDef` (points [m] in the body
+    :class:`~drake_susp.core.elements.SpringDamper` (points [m] in the body
     frames, free length [m], stiffness [N/m], damping [N*s/m]).  Names come
     from the ``name`` (and ``link``) attributes written by
     :mod:`drake_susp.suspension.sdf_export`."""
@@ -58,11 +59,11 @@ def read_sdf_constraints(sdf_path):
     for k, e in enumerate(model.findall(f"{_NS}linear_spring_damper")):
         where = f"drake:linear_spring_damper[{k}]"
         get = _getter(sdf_path, where, e, "linear_spring_damper")
-        springs.append(SpringDamperDef(
+        springs.append(SpringDamper(
             _attr(sdf_path, where, e, "name"), get("body_A"),
             _vector(sdf_path, where, get("p_AP")), get("body_B"),
-            _vector(sdf_path, where, get("p_BQ")), float(get("free_length")),
-            float(get("stiffness")), float(get("damping"))))
+            _vector(sdf_path, where, get("p_BQ")), free_length_m=float(get("free_length")),
+            stiffness_N_per_m=float(get("stiffness")), damping_N_s_per_m=float(get("damping"))))
     return balls, springs
 
 
@@ -154,8 +155,6 @@ def LoadSdfSuspensionModel(model, sdf_path=None, time_step=1e-3):
                                   "constraints in the parsed plant")
     topology = MakeTopology(spec)
     body_points = {b.name: dict(b.points) for b in topology.bodies}
-    spring_rows = [(s.name, s.body_A, s.p_AP, s.body_B, s.p_BQ,
-                    "spring" if s.stiffness > 0 else "damper") for s in springs]
     q_design = plant.GetDefaultPositions()
-    return SdfSuspensionModel(spec, plant, balls, spring_rows, body_points, q_design, "sdf",
+    return SdfSuspensionModel(spec, plant, balls, springs, body_points, q_design, "sdf",
                               sdf_path=sdf_path)

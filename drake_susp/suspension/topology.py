@@ -25,10 +25,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from drake_susp.core.elements import Bushing, SpringDamper
 from drake_susp.core.geometry import frame_with_z, rs_arm_frame
 
-__all__ = ["BodyDef", "JointDef", "BallDef", "SpringDamperDef", "TopMountSpringDef",
-           "Topology", "MakeTopology", "pose", "GROUND", "RACK"]
+__all__ = ["BodyDef", "JointDef", "BallDef", "Topology", "MakeTopology", "pose", "GROUND",
+           "RACK"]
 
 GROUND = "ground"
 RACK = "steering_rack"
@@ -89,31 +90,6 @@ class BallDef:
 
 
 @dataclass
-class SpringDamperDef:
-    """Linear spring-damper between P on ``body_A`` and Q on ``body_B``:
-    free length [m], stiffness [N/m], damping [N*s/m]."""
-    name: str
-    body_A: str
-    p_AP: np.ndarray
-    body_B: str
-    p_BQ: np.ndarray
-    free_length: float
-    stiffness: float
-    damping: float
-
-
-@dataclass
-class TopMountSpringDef:
-    """Torsional spring [N*m/rad] between the ground frame ``X_GF`` and the
-    strut body frame, resisting rotation about the two axes normal to the
-    strut (a linear roll-pitch-yaw bushing with zero force stiffness)."""
-    name: str
-    strut: str
-    X_GF: np.ndarray
-    stiffness: float
-
-
-@dataclass
 class Topology:
     """Bodies, joints, ball constraints and force elements of a suspension,
     plus the names the analyses need."""
@@ -121,8 +97,8 @@ class Topology:
     bodies: list
     joints: list
     balls: list
-    springs: list
-    top_mount_springs: list
+    springs: list                  # core.elements.SpringDamper (chassis end on ground)
+    top_mount_springs: list        # core.elements.Bushing (ground frame -> strut)
     guided: str
     rack_joint: str = None
     strut_bodies: dict = field(default_factory=dict)
@@ -210,7 +186,9 @@ def MakeTopology(spec):
             # The cylinder puts the guided body where the top mount lies on its axis.
             carrier.X_WB0 = pose(p=g.origin + (top - on_axis))
             strut_bodies = {"strut": link.name, "sleeve": sleeve}
-            mounts.extend(TopMountSpringDef(f.name, link.name, X_WS, f.stiffness)
+            # torsional spring normal to the strut: bushing torque stiffness (k, k, 0)
+            mounts.extend(Bushing(f.name, GROUND, X_WS, link.name, np.eye(4),
+                                  torque_stiffness_N_m_per_rad=(f.stiffness, f.stiffness, 0.0))
                           for f in spec.force_elements
                           if f.type == "torsional_spring" and f.link == link.name)
 
@@ -222,9 +200,10 @@ def MakeTopology(spec):
             if f.body != g.name else hp[f.point] - g.origin
         body.points.setdefault(f.point, p_BQ)
         length = np.linalg.norm(hp[f.point] - hp[f.chassis])
-        springs.append(SpringDamperDef(f.name, GROUND, hp[f.chassis].copy(), f.body, p_BQ,
-                                       f.free_length if f.stiffness > 0 else length,
-                                       f.stiffness, f.damping))
+        springs.append(SpringDamper(
+            f.name, GROUND, hp[f.chassis].copy(), f.body, p_BQ,
+            stiffness_N_per_m=f.stiffness, damping_N_s_per_m=f.damping,
+            free_length_m=f.free_length if f.stiffness > 0 else length, role=f.type))
     return Topology(spec.name, bodies, joints, balls, springs, mounts, g.name, rack_joint,
                     strut_bodies)
 

@@ -160,20 +160,20 @@ def SolveStaticEquilibrium(params):
     for s in elastic.layout.springs:
         if s.preloadable:
             g = -spring_length_gradient(elastic, ctx, s)
-            if s.stiffness > 0:
+            if s.is_spring:
                 cols.append(g)
                 names.append(s.name)
             else:
-                zero.append((s.param or s.name, g))
+                zero.append((s.parameter or s.name, g))
     for js in elastic.layout.joint_springs:
         if js.preloadable:
             e = np.zeros(n)
-            e[coord_index[js.coordinate]] = 1.0
-            if js.stiffness > 0:
+            e[coord_index[js.joint]] = 1.0
+            if js.stiffness_N_per_m > 0:
                 cols.append(e)
                 names.append(js.name)
             else:
-                zero.append((js.param or js.name, e))
+                zero.append((js.parameter or js.name, e))
     scale = max(np.max(np.abs(tau_g)), 1.0)
     tol = _PRELOAD_REL_TOL * scale
     if cols:
@@ -212,9 +212,9 @@ def _elements_on(vp, coordinate):
     """Stiffness parameters of the elements that act on ``coordinate``."""
     ctx = vp.plant.CreateDefaultContext()
     k = vp.q_index[list(vp.layout.coordinates).index(coordinate)]
-    out = [s.param for s in vp.layout.springs
-           if s.param and abs(spring_length_gradient(vp, ctx, s)[k]) > 1e-12]
-    out += [js.param for js in vp.layout.joint_springs if js.coordinate == coordinate]
+    out = [s.parameter for s in vp.layout.springs
+           if s.parameter and abs(spring_length_gradient(vp, ctx, s)[k]) > 1e-12]
+    out += [js.parameter for js in vp.layout.joint_springs if js.joint == coordinate]
     return ", ".join(dict.fromkeys(out)) or coordinate
 
 
@@ -290,9 +290,9 @@ def LinearizeVehicle(params):
     K_el = el.drake_to_paper_matrix(Ke_d)
     B = vp.drake_to_paper_matrix(B_d)
     wheel_x = np.array([
-        vp.layout.point(s.body_b, s.p_b)[0]
+        vp.layout.point(s.body_B, s.p_BQ)[0]
         for w in vp.layout.wheels for s in vp.layout.springs
-        if s.kind == "tyre" and s.wheel == w])
+        if s.role == "tyre" and s.wheel == w])
     return LinearVehicleModel(
         coordinates=vp.coordinates, M=M, K=K, K_elastic=K_el, K_geometric=K - K_el, B=B, A=A,
         B_road=B_road, wheels=vp.layout.wheels, wheel_x=wheel_x,

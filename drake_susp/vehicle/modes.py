@@ -195,7 +195,7 @@ def _pair_modes(M, K, B, w2, Phi, lam):
 
 
 def _body_jacobians(vp):
-    """Per massive body: (BodySpec, 6 x n spatial Jacobian at the CG, paper order)."""
+    """Per massive body: (LayoutBody, 6 x n spatial Jacobian at the CG, paper order)."""
     from pydrake.multibody.tree import JacobianWrtVariable
 
     plant = vp.plant

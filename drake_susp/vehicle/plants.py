@@ -61,6 +61,7 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain
 
+from drake_susp.core.elements import AntiRollBar, JointSpring, SpringDamper
 from drake_susp.core.errors import SuspensionDataError
 from drake_susp.vehicle.params import (
     COORDINATES,
@@ -83,7 +84,7 @@ WORLD = "world"
 X, Y, Z = np.eye(3)
 
 @dataclass
-class BodySpec:
+class LayoutBody:
     """A rigid body. ``category`` feeds the modal energy shares."""
 
     name: str
@@ -96,7 +97,7 @@ class BodySpec:
 
 
 @dataclass
-class JointSpec:
+class LayoutJoint:
     """A 1-DOF joint; the body frame of ``child`` sits at the joint origin."""
 
     coordinate: str                       # paper name, or "" for none
@@ -107,44 +108,11 @@ class JointSpec:
     axis: tuple                           # joint axis (parent axes)
 
 
-@dataclass
-class SpringSpec:
-    """LinearSpringDamper between point p_a of body a and p_b of body b."""
-
-    name: str
-    kind: str                             # spring | tyre | tyre_lateral | mount | seat
-    body_a: str
-    p_a: tuple                            # [m] in body a frame (world: world frame)
-    body_b: str
-    p_b: tuple
-    stiffness: float                      # [N/m]
-    damping: float                        # [N s/m]
-    preloadable: bool = True
-    wheel: str = ""                       # FR | FL | RR | RL (tyres)
-    param: str = ""                       # parameter symbol of the stiffness
-
-
-@dataclass
-class JointSpringSpec:
-    """PrismaticSpring on the joint of ``coordinate``."""
-
-    name: str
-    coordinate: str
-    stiffness: float                      # [N/m]
-    preloadable: bool = True
-    param: str = ""                       # parameter symbol of the stiffness
-
-
-@dataclass
-class LinkSpec:
-    """Anti-roll bar equivalent spring: deflection = (p1 - p2) . z_body [m]."""
-
-    name: str
-    body_1: str
-    p_1: tuple
-    body_2: str
-    p_2: tuple
-    stiffness: float                      # [N/m]
+def _spring(name, role, body_A, p_AP, body_B, p_BQ, stiffness, damping, **kwargs):
+    """A SpringDamper of the layout ([m], [N/m], [N*s/m]); the free length
+    follows from the preload when the plant is built."""
+    return SpringDamper(name, body_A, p_AP, body_B, p_BQ, stiffness_N_per_m=stiffness,
+                        damping_N_s_per_m=damping, role=role, **kwargs)
 
 
 @dataclass
@@ -181,32 +149,32 @@ class VehicleLayout:
         return self.origin(body) + np.asarray(p, float)
 
 
-def _chain(layout, parent, child, p_parent, dofs, child_spec):
+def _chain(layout, parent, child, p_parent, dofs, child_body):
     """Add a serial chain of 1-DOF joints (massless links in between)."""
     prev = parent
     for k, (coord, kind, axis) in enumerate(dofs):
         last = k == len(dofs) - 1
         name = child if last else f"{child}_link{k}"
         if not last:
-            layout.bodies.append(BodySpec(name))
-        layout.joints.append(JointSpec(coord, kind, prev, name,
+            layout.bodies.append(LayoutBody(name))
+        layout.joints.append(LayoutJoint(coord, kind, prev, name,
                                        p_parent if k == 0 else (0.0, 0.0, 0.0), axis))
         prev = name
-    layout.bodies.append(child_spec)
+    layout.bodies.append(child_body)
 
 
 def _add_tyre(layout, v, body, p_contact, wheel, lateral=False):
     zline = v["Lgz"]
     pw = layout.point(body, p_contact)
-    layout.springs.append(SpringSpec(
+    layout.springs.append(_spring(
         f"tyre_{wheel}", "tyre", WORLD, tuple(pw - zline * Z), body, tuple(p_contact),
-        v["cgz"], 0.0, wheel=wheel, param="cgz"))
+        v["cgz"], 0.0, wheel=wheel, parameter="cgz"))
     if lateral:
         side = 1.0 if wheel.endswith("L") else -1.0
-        layout.springs.append(SpringSpec(
+        layout.springs.append(_spring(
             f"tyre_lateral_{wheel}", "tyre_lateral", WORLD, tuple(pw + side * v["Lgy"] * Y),
             body, tuple(p_contact), v["cgy"], 0.0, preloadable=False, wheel=wheel,
-            param="cgy"))
+            parameter="cgy"))
 
 
 def _transverse_arm(layout, v, axle, side, index, bushings=False):
@@ -220,22 +188,22 @@ def _transverse_arm(layout, v, axle, side, index, bushings=False):
                          v[f"Rk{sfx}"])
     name = f"arm{index}"
     wheel = ("F" if f else "R") + ("L" if side > 0 else "R")
-    spec = BodySpec(name, v["mp"], (v[f"Jpx{sfx}"], v[f"Jpy{sfx}"], v[f"Jpz{sfx}"]),
+    body = LayoutBody(name, v["mp"], (v[f"Jpx{sfx}"], v[f"Jpy{sfx}"], v[f"Jpz{sfx}"]),
                     (0.0, s * lm, 0.0), "arm", axle, side)
     dofs = []
     if bushings:
         dofs += [(f"z{index}", "prismatic", tuple(Z)), (f"y{index}", "prismatic", tuple(s * Y))]
     dofs.append((f"phi{index}", "revolute", tuple(X)))
-    _chain(layout, "body", name, (x, s * b, -v["H"]), dofs, spec)
+    _chain(layout, "body", name, (x, s * b, -v["H"]), dofs, body)
     h = v[f"hc{sfx}"]
-    layout.springs.append(SpringSpec(
+    layout.springs.append(_spring(
         f"spring_{wheel}", "spring", "body", (x, s * (b + lc), -v["H"] + h), name,
-        (0.0, s * lc, 0.0), v[f"cr{sfx}"], v[f"betar{sfx}"], param=f"cr{sfx}"))
+        (0.0, s * lc, 0.0), v[f"cr{sfx}"], v[f"betar{sfx}"], parameter=f"cr{sfx}"))
     _add_tyre(layout, v, name, (0.0, s * bk, -R), wheel, lateral=bushings)
     if bushings:
         for c in (f"z{index}", f"y{index}"):
-            layout.joint_springs.append(JointSpringSpec(
-                f"bushing_{c}", c, v["ct"], preloadable=c.startswith("z"), param="ct"))
+            layout.joint_springs.append(JointSpring(
+                f"bushing_{c}", c, v["ct"], preloadable=c.startswith("z"), parameter="ct"))
     return name, (0.0, s * ls, 0.0)
 
 
@@ -244,20 +212,20 @@ def _trailing_arm(layout, v, side, index):
     s = float(side)
     name = f"arm{index}"
     wheel = "RL" if side > 0 else "RR"
-    spec = BodySpec(name, v["mp"], (v["Jpxb"], v["Jpyb"], v["Jpzb"]),
+    body = LayoutBody(name, v["mp"], (v["Jpxb"], v["Jpyb"], v["Jpzb"]),
                     (-v["Lmpb"], 0.0, 0.0), "arm", "rear", side)
     _chain(layout, "body", name, (-v["Lb"], s * v["bb"], -v["H"]),
-           [(f"psi{index}", "revolute", tuple(-Y))], spec)
-    layout.springs.append(SpringSpec(
+           [(f"psi{index}", "revolute", tuple(-Y))], body)
+    layout.springs.append(_spring(
         f"spring_{wheel}", "spring", "body",
         (-v["Lb"] - v["Lcb"], s * v["bb"], -v["H"] + v["hcb"]), name,
-        (-v["Lcb"], 0.0, 0.0), v["crb"], v["betarb"], param="crb"))
+        (-v["Lcb"], 0.0, 0.0), v["crb"], v["betarb"], parameter="crb"))
     _add_tyre(layout, v, name, (-v["Lkb"], s * v["bkb"], -v["Rkb"]), wheel)
     return name, (-v["Lsb"], 0.0, 0.0)
 
 
 def _sprung_body(layout, v, lateral_yaw=False):
-    spec = BodySpec("body", v["m0"], (v["J0x"], v["J0y"], v["J0z"]), category="body")
+    body = LayoutBody("body", v["m0"], (v["J0x"], v["J0y"], v["J0z"]), category="body")
     dofs = []
     if lateral_yaw:
         dofs.append(("y0", "prismatic", tuple(Y)))
@@ -265,7 +233,7 @@ def _sprung_body(layout, v, lateral_yaw=False):
     if lateral_yaw:
         dofs.append(("theta0", "revolute", tuple(-Z)))
     dofs += [("phi0", "revolute", tuple(X)), ("psi0", "revolute", tuple(-Y))]
-    _chain(layout, WORLD, "body", (0.0, 0.0, 0.0), dofs, spec)
+    _chain(layout, WORLD, "body", (0.0, 0.0, 0.0), dofs, body)
 
 
 def MakeVehicleLayout(params):
@@ -280,15 +248,15 @@ def MakeVehicleLayout(params):
     bush = scheme == "kunchev_fig6"
     a1, l1 = _transverse_arm(layout, v, "front", -1, 1, bush)
     a2, l2 = _transverse_arm(layout, v, "front", +1, 2, bush)
-    layout.links.append(LinkSpec("arb_front", a1, l1, a2, l2, v["csf"]))
+    layout.links.append(AntiRollBar("arb_front", a1, l1, a2, l2, v["csf"]))
     if scheme in ("kunchev_fig1", "kunchev_fig4", "kunchev_fig5"):
         a3, l3 = _trailing_arm(layout, v, -1, 3)
         a4, l4 = _trailing_arm(layout, v, +1, 4)
-        layout.links.append(LinkSpec("arb_rear", a3, l3, a4, l4, v["csb"]))
+        layout.links.append(AntiRollBar("arb_rear", a3, l3, a4, l4, v["csb"]))
     elif scheme in ("kunchev_fig2", "kunchev_fig6"):
         a3, l3 = _transverse_arm(layout, v, "rear", -1, 3, bush)
         a4, l4 = _transverse_arm(layout, v, "rear", +1, 4, bush)
-        layout.links.append(LinkSpec("arb_rear", a3, l3, a4, l4, v["csb"]))
+        layout.links.append(AntiRollBar("arb_rear", a3, l3, a4, l4, v["csb"]))
     elif scheme == "kunchev_fig3":
         _beam_axle(layout, v)
     if scheme == "kunchev_fig4":
@@ -299,60 +267,60 @@ def MakeVehicleLayout(params):
 
 
 def _beam_axle(layout, v):
-    spec = BodySpec("beam", v["mgr"], (v["Jgrx"], v["Jgry"], v["Jgrx"]), category="beam",
+    body = LayoutBody("beam", v["mgr"], (v["Jgrx"], v["Jgry"], v["Jgrx"]), category="beam",
                     axle="rear")
     _chain(layout, "body", "beam", (-v["Lb"], 0.0, -v["H"]),
-           [("z3", "prismatic", tuple(Z)), ("phi3", "revolute", tuple(X))], spec)
+           [("z3", "prismatic", tuple(Z)), ("phi3", "revolute", tuple(X))], body)
     for s, wheel in ((-1.0, "RR"), (1.0, "RL")):
-        layout.springs.append(SpringSpec(
+        layout.springs.append(_spring(
             f"spring_{wheel}", "spring", "body", (-v["Lb"], s * v["Lcb"], -v["H"] + v["hcb"]),
-            "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"], param="crb"))
+            "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"], parameter="crb"))
         _add_tyre(layout, v, "beam", (0.0, s * v["bkb"], -v["Rkb"]), wheel)
-    layout.links.append(LinkSpec("arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam",
+    layout.links.append(AntiRollBar("arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam",
                                  (0.0, v["Lsb"], 0.0), v["csb"]))
 
 
 def _power_unit(layout, v):
-    spec = BodySpec("power_unit", v["md"], (v["Jd"], v["Jd"], v["Jd"]), category="power_unit")
+    body = LayoutBody("power_unit", v["md"], (v["Jd"], v["Jd"], v["Jd"]), category="power_unit")
     _chain(layout, "body", "power_unit", (v["Ld"], 0.0, v["Hd"]),
            [("zd", "prismatic", tuple(-Z)), ("phid", "revolute", tuple(X)),
-            ("psid", "revolute", tuple(-Y))], spec)
+            ("psid", "revolute", tuple(-Y))], body)
     k = 0
     for sx in (1.0, -1.0):
         for sy in (-1.0, 1.0):
             k += 1
-            layout.springs.append(SpringSpec(
+            layout.springs.append(_spring(
                 f"mount_{k}", "mount", "body",
                 (v["Ld"] + sx * v["ld"], sy * v["bd"], v["Hd"] - v["hde"]), "power_unit",
-                (sx * v["ld"], sy * v["bd"], 0.0), v["cde"], v["betade"], param="cde"))
+                (sx * v["ld"], sy * v["bd"], 0.0), v["cde"], v["betade"], parameter="cde"))
 
 
 def _seats(layout, v, seats):
     for i, seat in enumerate(seats, start=1):
         x, y = seat_position(v, seat)
         name = f"seat{i}"
-        spec = BodySpec(name, seat["md"], (seat["Jd"], seat["Jd"], seat["Jd"]), category="seat")
+        body = LayoutBody(name, seat["md"], (seat["Jd"], seat["Jd"], seat["Jd"]), category="seat")
         _chain(layout, "body", name, (x, y, seat["Hd"]), [(f"zd{i}", "prismatic", tuple(-Z))],
-               spec)
-        layout.springs.append(SpringSpec(
+               body)
+        layout.springs.append(_spring(
             f"seat_{i}", "seat", "body", (x, y, seat["Hd"] - v["hds"]), name, (0.0, 0.0, 0.0),
-            seat["cd"], seat["betad"], param=f"cd{i}"))
+            seat["cd"], seat["betad"], parameter=f"cd{i}"))
 
 
 def _quarter_car_layout(v):
     layout = VehicleLayout("quarter_car", COORDINATES["quarter_car"], wheels=("W",),
                            gravity=v["g"])
-    layout.bodies.append(BodySpec("body", v["m_s"], (1.0, 1.0, 1.0), category="body"))
-    layout.joints.append(JointSpec("z_s", "prismatic", WORLD, "body", (0.0, 0.0, 0.0), tuple(Z)))
-    layout.bodies.append(BodySpec("wheel", v["m_u"], (0.1, 0.1, 0.1), category="arm",
+    layout.bodies.append(LayoutBody("body", v["m_s"], (1.0, 1.0, 1.0), category="body"))
+    layout.joints.append(LayoutJoint("z_s", "prismatic", WORLD, "body", (0.0, 0.0, 0.0), tuple(Z)))
+    layout.bodies.append(LayoutBody("wheel", v["m_u"], (0.1, 0.1, 0.1), category="arm",
                                   axle="front", side=0))
-    layout.joints.append(JointSpec("z_u", "prismatic", WORLD, "wheel", (0.0, 0.0, -v["L_s"]),
+    layout.joints.append(LayoutJoint("z_u", "prismatic", WORLD, "wheel", (0.0, 0.0, -v["L_s"]),
                                    tuple(Z)))
-    layout.springs.append(SpringSpec("spring_W", "spring", "body", (0.0, 0.0, 0.0), "wheel",
-                                     (0.0, 0.0, 0.0), v["k_s"], v["c_s"], param="k_s"))
-    layout.springs.append(SpringSpec("tyre_W", "tyre", WORLD,
+    layout.springs.append(_spring("spring_W", "spring", "body", (0.0, 0.0, 0.0), "wheel",
+                                     (0.0, 0.0, 0.0), v["k_s"], v["c_s"], parameter="k_s"))
+    layout.springs.append(_spring("tyre_W", "tyre", WORLD,
                                      (0.0, 0.0, -v["L_s"] - v["L_t"]), "wheel", (0.0, 0.0, 0.0),
-                                     v["k_t"], v["c_t"], wheel="W", param="k_t"))
+                                     v["k_t"], v["c_t"], wheel="W", parameter="k_t"))
     return layout
 
 
@@ -398,7 +366,7 @@ class VehiclePlant:
 
 
 def _spring_length(layout, s):
-    return float(np.linalg.norm(layout.point(s.body_b, s.p_b) - layout.point(s.body_a, s.p_a)))
+    return float(np.linalg.norm(layout.point(s.body_B, s.p_BQ) - layout.point(s.body_A, s.p_AP)))
 
 
 def MakeVehiclePlant(params, *, gravity=True, preloads=None):
@@ -441,26 +409,27 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
             raise SuspensionDataError(params.path, s.name, "spring end points coincide")
         lengths[s.name] = length
         tension = preloads.get(s.name, 0.0)
-        if tension != 0.0 and not s.stiffness > 0:
+        if tension != 0.0 and not s.is_spring:
             raise SuspensionDataError(
-                params.path, s.param or s.name,
+                params.path, s.parameter or s.name,
                 f"{s.name}: a zero-stiffness spring cannot carry a preload of {tension:.4g} N")
-        free = length - tension / s.stiffness if s.stiffness > 0 else length
+        free = length - tension / s.stiffness_N_per_m if s.is_spring else length
         if free <= 0.0:
             raise SuspensionDataError(
                 params.path, s.name,
                 f"preload {tension:.4g} N needs a free length <= 0; increase its line length")
         springs[s.name] = plant.AddForceElement(LinearSpringDamper(
-            bodies[s.body_a], np.asarray(s.p_a, float), bodies[s.body_b],
-            np.asarray(s.p_b, float), free, s.stiffness, s.damping))
+            bodies[s.body_A], np.asarray(s.p_AP, float), bodies[s.body_B],
+            np.asarray(s.p_BQ, float), free, s.stiffness_N_per_m, s.damping_N_s_per_m))
     for js in layout.joint_springs:
         force = preloads.get(js.name, 0.0)
-        if force != 0.0 and not js.stiffness > 0:
+        if force != 0.0 and not js.stiffness_N_per_m > 0:
             raise SuspensionDataError(
-                params.path, js.param or js.name,
+                params.path, js.parameter or js.name,
                 f"{js.name}: a zero-stiffness spring cannot carry a preload of {force:.4g} N")
-        nominal = force / js.stiffness if js.stiffness > 0 else 0.0
-        plant.AddForceElement(PrismaticSpring(joints[js.coordinate], nominal, js.stiffness))
+        k = js.stiffness_N_per_m
+        nominal = force / k if k > 0 else 0.0
+        plant.AddForceElement(PrismaticSpring(joints[js.joint], nominal, k))
     if gravity:
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -layout.gravity])
     else:
@@ -485,15 +454,15 @@ def point_jacobian(vp, context, body, p, frame_a=None, frame_e=None):
 
 
 def spring_length_gradient(vp, context, spring):
-    """d(length)/dv (Drake order) of a SpringSpec at the context's pose."""
+    """d(length)/dv (Drake order) of a SpringDamper at the context's pose."""
     plant = vp.plant
-    pa = plant.CalcPointsPositions(context, vp.bodies[spring.body_a].body_frame(),
-                                   np.asarray(spring.p_a, float), plant.world_frame()).ravel()
-    pb = plant.CalcPointsPositions(context, vp.bodies[spring.body_b].body_frame(),
-                                   np.asarray(spring.p_b, float), plant.world_frame()).ravel()
+    pa = plant.CalcPointsPositions(context, vp.bodies[spring.body_A].body_frame(),
+                                   np.asarray(spring.p_AP, float), plant.world_frame()).ravel()
+    pb = plant.CalcPointsPositions(context, vp.bodies[spring.body_B].body_frame(),
+                                   np.asarray(spring.p_BQ, float), plant.world_frame()).ravel()
     u = (pb - pa) / np.linalg.norm(pb - pa)
-    Ja = point_jacobian(vp, context, spring.body_a, spring.p_a)
-    Jb = point_jacobian(vp, context, spring.body_b, spring.p_b)
+    Ja = point_jacobian(vp, context, spring.body_A, spring.p_AP)
+    Jb = point_jacobian(vp, context, spring.body_B, spring.p_BQ)
     return u @ (Jb - Ja)
 
 
@@ -515,7 +484,7 @@ def link_stiffness_matrix(vp, context=None):
     K = np.zeros((n, n))
     for link in vp.layout.links:
         g = link_gradient(vp, ctx, link)
-        K += link.stiffness * np.outer(g, g)
+        K += link.stiffness_N_per_m * np.outer(g, g)
     return K
 
 
@@ -532,11 +501,11 @@ def road_input_matrices(vp, context=None):
     Gh = np.zeros((n, len(wheels)))
     Gr = np.zeros((n, len(wheels)))
     for s in vp.layout.springs:
-        if s.kind == "tyre":
+        if s.role == "tyre":
             k = wheels.index(s.wheel)
-            Jz = point_jacobian(vp, ctx, s.body_b, s.p_b)[2]
-            Gh[:, k] = s.stiffness * Jz
-            Gr[:, k] = s.damping * Jz
+            Jz = point_jacobian(vp, ctx, s.body_B, s.p_BQ)[2]
+            Gh[:, k] = s.stiffness_N_per_m * Jz
+            Gr[:, k] = s.damping_N_s_per_m * Jz
     return Gh, Gr
 
 

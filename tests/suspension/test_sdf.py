@@ -83,7 +83,7 @@ def test_same_plant_structure(routes, name):
     assert ps.num_velocities() == pb.num_velocities()
     assert ps.num_actuators() == 0
     assert parsed.route == "sdf"
-    assert [s[0] for s in parsed.springs] == [s[0] for s in built.springs]
+    assert [s.name for s in parsed.springs] == [s.name for s in built.springs]
     assert [b.name for b in parsed.balls] == [b.name for b in built.balls]
 
 
