@@ -191,12 +191,10 @@ class LoopClosure:
 
     # -- configuration ---------------------------------------------------
     def step(self, q, dv):
-        """q + N(q) dv (the exact map for rpy joints to first order).  N is
-        taken at the context's positions, set to q unless q is the array
-        last given to set_positions (N only steers Newton; the residual
-        decides convergence)."""
-        if q is not getattr(self, "_q", None):
-            self.plant.SetPositions(self.context, q)
+        """q + N(q) dv (the exact map for rpy joints to first order), N at
+        q (N only steers Newton; the residual decides convergence).  Leaves
+        the closure's context at q."""
+        self.set_positions(q)
         try:
             return q + self.plant.MapVelocityToQDot(self.context, dv)
         except RuntimeError as exc:          # e.g. an rpy joint at pitch +-90 deg

@@ -23,7 +23,7 @@ from drake_susp.kinematics.travel import MakeTravelProblem
 __all__ = ["MotionResult", "RunMotionAnalysis", "sinusoidal_travel"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class MotionResult:
     """Velocities and accelerations along a travel history.
 
@@ -87,7 +87,7 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     nc, nd = closure.n_constraints, len(drivers)
     samples = March(closure, tp.q0, z, tp.targets_of, tp.dtargets, options, tp.describe,
                     capture=lambda pt: pt)
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, closure.context            # this analysis's own context
     world = plant.world_frame()
     g = model.guided
     cols = [kin.gid(b, n) for b, n in labels]
@@ -123,6 +123,5 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         alpha[n] = axes_rate(R, [A[i] - c for i, c in zip(axes, centripetal)])
         qs[n], vs[n], vds[n] = s.q, v, vdot
         residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
-    plant.SetVelocities(ctx, np.zeros(plant.num_velocities()))    # leave the context at rest
     return MotionResult(t, z, zd, zdd, [f"{b}/{n}" for b, n in labels], out["p"],
                         out["v"], out["a"], omega, alpha, qs, vs, vds, residual)

@@ -15,7 +15,7 @@ __all__ = ["SolveOptions", "AssemblyReport", "AssembleDesign", "SolvePose",
            "LeastSquaresPose", "CountMobility"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class SolveOptions:
     """Newton settings.  ``tolerance`` [m or rad] on the max residual;
     ``singular_rcond``: reciprocal condition number below which J is
@@ -28,7 +28,7 @@ class SolveOptions:
     design_tolerance: float = 5e-4
 
 
-@dataclass
+@dataclass(frozen=True)
 class AssemblyReport:
     """Result of assembling the design pose.
 

@@ -28,7 +28,7 @@ _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
 
 
-@dataclass
+@dataclass(frozen=True)
 class KinematicSweepResult:
     """Result of a kinematic sweep.
 
@@ -203,7 +203,7 @@ class _Probe:
 
     def body_poses(self, qs):
         """World poses of the bodies that carry named points, per sample."""
-        plant, ctx = self.model.plant, self.model.context
+        plant, ctx = self.model.plant, self.closure.context
         names = [n for n in self.model.body_points if n != "ground"]
         bodies = {n: plant.GetBodyByName(n) for n in names}
         out = {n: np.empty((len(qs), 4, 4)) for n in names}

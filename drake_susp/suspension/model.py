@@ -3,6 +3,8 @@ analyses measure.  Built from a data file (builder route) or loaded from the
 generated SDFormat file (parser route); both expose the same interface."""
 
 import dataclasses
+import threading
+from types import MappingProxyType
 
 import numpy as np
 from pydrake.multibody.tree import BodyIndex, JointIndex
@@ -19,37 +21,66 @@ __all__ = ["SuspensionModel", "MakeSuspensionModel"]
 
 
 class SuspensionModel:
-    """A suspension plant ready for the kinematic analyses.
+    """A suspension plant ready for the kinematic analyses; immutable after
+    construction (attributes cannot be rebound, arrays are read-only).
 
     Attributes: ``spec`` (SuspensionSpec, SI/ISO), ``plant`` (finalized
-    MultibodyPlant), ``context``, ``balls`` (loop closures), ``guided``
-    (guided-body name), ``q_design`` (the plant's design configuration
-    guess), ``springs`` (tuple of :class:`drake_susp.core.elements.SpringDamper`,
-    chassis end on the ground body),
-    ``carrier_points`` (name -> point in the guided-body frame [m]),
-    ``body_points`` (body -> name -> point in body frame [m], for drawing)."""
+    MultibodyPlant), ``balls`` (loop closures), ``guided`` (guided-body
+    name), ``q_design`` (the plant's design configuration guess),
+    ``springs`` (tuple of :class:`drake_susp.core.elements.SpringDamper`,
+    chassis end on the ground body), ``carrier_points`` (name -> point in
+    the guided-body frame [m]), ``body_points`` (body -> name -> point in
+    body frame [m], for drawing).
+
+    The model holds no Context: every analysis makes its own (through
+    :meth:`MakeClosure` or :meth:`CreateContext`), so analyses can be
+    interleaved and run from several threads on one model."""
 
     def __init__(self, spec, plant, balls, springs, body_points, q_design, route):
         self.spec = spec
         self.plant = plant
-        self.context = plant.CreateDefaultContext()
-        self.balls = [BallDef(b.name, b.link, b.body_A, np.asarray(b.p_AP, float), b.body_B,
-                              np.asarray(b.p_BQ, float)) for b in balls]
+        self.balls = tuple(BallDef(b.name, b.link, b.body_A, _frozen(b.p_AP), b.body_B,
+                                   _frozen(b.p_BQ)) for b in balls)
         self.springs = tuple(springs)
-        self.body_points = body_points
+        self.body_points = MappingProxyType({
+            body: MappingProxyType({n: _frozen(p) for n, p in pts.items()})
+            for body, pts in body_points.items()})
         self.guided = spec.guided.name
-        self.carrier_points = body_points[self.guided]
-        self.q_design = np.asarray(q_design, float)
+        self.carrier_points = self.body_points[self.guided]
+        self.q_design = _frozen(q_design)
         self.route = route
         self.rack_index = self.rack_q_index = None
         if spec.steerable:
             rack = plant.GetJointByName("steering_rack_slider")
             self.rack_index, self.rack_q_index = rack.velocity_start(), rack.position_start()
-        self._assembled = self._assembled_key = None
+        # design assemblies by solver options (by value); filled on first use
+        self._assemblies = {}
+        self._assembly_lock = threading.Lock()
+        if type(self) is SuspensionModel:
+            self._freeze()
+
+    def _freeze(self):
+        object.__setattr__(self, "_is_frozen", True)
+
+    def __setattr__(self, name, value):
+        if getattr(self, "_is_frozen", False):
+            raise AttributeError(f"SuspensionModel is immutable (cannot set '{name}'); "
+                                 "build a new model instead")
+        object.__setattr__(self, name, value)
 
     @property
     def n_locked(self):
         return 0 if self.rack_index is None else 1
+
+    @property
+    def context(self):
+        """A new default Context of the plant, owned by the caller (the
+        model keeps none; same as :meth:`CreateContext`)."""
+        return self.CreateContext()
+
+    def CreateContext(self):
+        """A new default Context of the plant, owned by the caller."""
+        return self.plant.CreateDefaultContext()
 
     def lock_drivers(self):
         """Drivers that hold the steering rack."""
@@ -58,26 +89,28 @@ class SuspensionModel:
         return [Driver("steering_rack", "joint", index=self.rack_index,
                        q_index=self.rack_q_index)]
 
-    def MakeClosure(self, drivers):
-        """A LoopClosure on this model's context with ``drivers`` followed by
-        the steering lock."""
-        return LoopClosure(self.plant, self.context, self.balls,
-                           list(drivers) + self.lock_drivers(), GROUND)
+    def MakeClosure(self, drivers, context=None):
+        """A LoopClosure with ``drivers`` followed by the steering lock, on
+        ``context`` (default: a new Context of its own)."""
+        return LoopClosure(self.plant, context if context is not None else self.CreateContext(),
+                           self.balls, list(drivers) + self.lock_drivers(), GROUND)
 
     def Assemble(self, options=SolveOptions()):
-        """Assemble the design pose once; returns (q, AssemblyReport)."""
+        """Assemble the design pose; returns (q, AssemblyReport).  Solved once
+        per distinct ``options`` (compared by value) and remembered."""
         key = dataclasses.astuple(options)
-        if self._assembled is None or self._assembled_key != key:
-            closure = self.MakeClosure([])
-            q, report = AssembleDesign(closure, self.q_design, self.n_locked, options)
-            if report.mobility != self.spec.mobility:
-                raise AssemblyError(
-                    f"{self.spec.source_file}: field 'mobility': the links leave "
-                    f"{report.mobility} degree(s) of freedom (constraint rank "
-                    f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
-                    f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
-            self._assembled, self._assembled_key = (q, report), key
-        q, report = self._assembled
+        with self._assembly_lock:
+            if key not in self._assemblies:
+                closure = self.MakeClosure([])
+                q, report = AssembleDesign(closure, self.q_design, self.n_locked, options)
+                if report.mobility != self.spec.mobility:
+                    raise AssemblyError(
+                        f"{self.spec.source_file}: field 'mobility': the links leave "
+                        f"{report.mobility} degree(s) of freedom (constraint rank "
+                        f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
+                        f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
+                self._assemblies[key] = (_frozen(q), report)
+            q, report = self._assemblies[key]
         return q.copy(), report
 
     def describe(self):
@@ -114,3 +147,10 @@ def MakeSuspensionModel(model, time_step=1e-3):
     body_points = {b.name: dict(b.points) for b in topology.bodies}
     return SuspensionModel(spec, plant, topology.balls, topology.springs, body_points,
                            np.zeros(plant.num_positions()), "builder")
+
+
+def _frozen(a):
+    """A read-only float copy of ``a``."""
+    a = np.array(a, float)
+    a.flags.writeable = False
+    return a

@@ -112,17 +112,21 @@ class SdfSuspensionModel(SuspensionModel):
         super().__init__(*args, **kwargs)
         self.sdf_path = sdf_path
         plant = self.plant
-        self.quaternion_slices = []
+        slices = []
         for index in range(plant.num_bodies()):
             body = plant.get_body(BodyIndex(index))
             if body.is_floating_base_body() and body.has_quaternion_dofs():
                 start = body.floating_positions_start()
-                self.quaternion_slices.append(slice(start, start + 4))
+                slices.append(slice(start, start + 4))
+        self.quaternion_slices = tuple(slices)
+        self._freeze()
 
-    def MakeClosure(self, drivers):
+    def MakeClosure(self, drivers, context=None):
         """As :meth:`SuspensionModel.MakeClosure`, with quaternion
         renormalisation after each Newton step."""
-        return _QuaternionLoopClosure(self.plant, self.context, self.balls,
+        return _QuaternionLoopClosure(self.plant,
+                                      context if context is not None else self.CreateContext(),
+                                      self.balls,
                                       list(drivers) + self.lock_drivers(), GROUND,
                                       quaternions=self.quaternion_slices)
 
