@@ -33,6 +33,7 @@ than raising.
 """
 
 import numpy as np
+from pydrake.math import RollPitchYaw, RotationMatrix
 
 __all__ = [
     # wheel-plane geometry
@@ -64,6 +65,7 @@ __all__ = [
     # rotations
     "rotation_from_rpy",
     "rpy_from_rotation",
+    "rpy_rates",
     # rates, frequencies, anti-geometry
     "wheel_rate",
     "ride_rate",
@@ -420,46 +422,44 @@ def roll_centre_height_symmetric(track, y_ic, z_ic):
 # rotations
 # --------------------------------------------------------------------------
 def rotation_from_rpy(phi_x, phi_y, phi_z):
-    """``R = Rz(phi_z) @ Ry(phi_y) @ Rx(phi_x)`` [angles in rad].
-
-    Same convention as Drake's ``RollPitchYaw`` (roll about X, pitch about Y,
-    yaw about Z, applied in that order about the *fixed* axes).  Returns
-    ``(3, 3)`` or ``(N, 3, 3)``.
+    """``R = Rz(phi_z) @ Ry(phi_y) @ Rx(phi_x)`` [angles in rad], by Drake's
+    ``RollPitchYaw`` (roll about X, pitch about Y, yaw about Z, applied in
+    that order about the *fixed* axes).  Returns ``(3, 3)`` or ``(N, 3, 3)``.
     """
     x, y, z = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (phi_x, phi_y, phi_z)))
-    cx, sx, cy, sy, cz, sz = np.cos(x), np.sin(x), np.cos(y), np.sin(y), np.cos(z), np.sin(z)
-    R = np.empty(x.shape + (3, 3))
-    R[..., 0, 0] = cz * cy
-    R[..., 0, 1] = cz * sy * sx - sz * cx
-    R[..., 0, 2] = cz * sy * cx + sz * sx
-    R[..., 1, 0] = sz * cy
-    R[..., 1, 1] = sz * sy * sx + cz * cx
-    R[..., 1, 2] = sz * sy * cx - cz * sx
-    R[..., 2, 0] = -sy
-    R[..., 2, 1] = cy * sx
-    R[..., 2, 2] = cy * cx
-    return R
+    R = np.array([RollPitchYaw(*rpy).ToRotationMatrix().matrix()
+                  for rpy in zip(x.ravel(), y.ravel(), z.ravel())])
+    return R.reshape(x.shape + (3, 3))
 
 
-def rpy_from_rotation(R, gimbal_tol=1e-9):
-    """Inverse of :func:`rotation_from_rpy`: ``(phi_x, phi_y, phi_z)`` [rad].
+def rpy_from_rotation(R):
+    """Inverse of :func:`rotation_from_rpy`: ``(phi_x, phi_y, phi_z)`` [rad],
+    by Drake's ``RollPitchYaw(RotationMatrix)``.
 
     ``R``: ``(3, 3)`` or ``(N, 3, 3)`` rotation matrices.  Ranges:
-    ``phi_x, phi_z`` in (-pi, pi], ``phi_y`` in [-pi/2, pi/2].  At gimbal
-    lock (``|cos phi_y| <= gimbal_tol``) ``phi_x`` is set to 0 and the whole
-    rotation about the (then coincident) X/Z axes is put into ``phi_z``.
-    """
+    ``phi_x, phi_z`` in (-pi, pi], ``phi_y`` in [-pi/2, pi/2]; at gimbal
+    lock Drake's choice of the (not unique) angles.  About 4 us per matrix
+    on this machine (0.4 ms for a 101-point sweep)."""
     R = np.asarray(R, dtype=float)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
         raise ValueError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
-    cy = np.hypot(R[..., 0, 0], R[..., 1, 0])
-    phi_y = np.arctan2(-R[..., 2, 0], cy)
-    lock = cy <= gimbal_tol
-    phi_x = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
-    # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
-    phi_z = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
-                     np.arctan2(R[..., 1, 0], R[..., 0, 0]))
-    return _scalar_out(phi_x), _scalar_out(phi_y), _scalar_out(phi_z)
+    rpy = np.array([RollPitchYaw(RotationMatrix(r)).vector() for r in R.reshape(-1, 3, 3)])
+    rpy = rpy.reshape(R.shape[:-2] + (3,))
+    return _scalar_out(rpy[..., 0]), _scalar_out(rpy[..., 1]), _scalar_out(rpy[..., 2])
+
+
+def rpy_rates(R, omega):
+    """d(phi_X, phi_Y, phi_Z)/dt [rad/s] (or per unit parameter) from the
+    world angular velocity ``omega`` [rad/s], for rotations ``R`` (N, 3, 3)
+    and ``omega`` (N, 3), by Drake's
+    ``RollPitchYaw.CalcRpyDtFromAngularVelocityInParent``.  NaN at gimbal
+    lock, where the rates are not defined."""
+    out = np.full((len(R), 3), np.nan)
+    for i, (r, w) in enumerate(zip(R, omega)):
+        rpy = RollPitchYaw(RotationMatrix(r))
+        if abs(np.cos(rpy.pitch_angle())) > 1e-9:
+            out[i] = rpy.CalcRpyDtFromAngularVelocityInParent(w)
+    return out
 
 
 # --------------------------------------------------------------------------

@@ -122,37 +122,36 @@ def SolvePose(closure, q_guess, targets, options=SolveOptions(), lu=None):
 
 
 def LeastSquaresPose(closure, q_guess, targets, iterations=200, driver_weight=1e3):
-    """Levenberg-Marquardt on |r_c|^2 + w^2 |drivers - targets|^2: with the
-    targets (nearly) enforced, how far the loop closures miss.  Used to
-    explain a failure (which link misses, by how much).  Returns (q, r) with
-    r = [closure residuals [m]; weighted driver errors]."""
-    q = q_guess
-    closure.set_positions(q)
+    """Least squares of |r_c|^2 + w^2 |drivers - targets|^2 by
+    ``scipy.optimize.least_squares`` (MINPACK Levenberg-Marquardt; 'trf'
+    if there are fewer rows than velocities): with the targets (nearly)
+    enforced, how far the loop closures miss.  Used to explain a failure
+    (which link misses, by how much).  The unknown is the velocity-space
+    displacement x from ``q_guess`` (q = closure.step(q_guess, x)), with the
+    closure Jacobian w.r.t. v as its Jacobian.  Returns (q, r) with r =
+    [closure residuals [m]; weighted driver errors]."""
+    from scipy.optimize import least_squares
+
+    q0 = np.array(q_guess, float)
     nc = closure.n_constraints
     w = np.ones(closure.n_rows)
     w[nc:] = driver_weight
+    last = {}
 
-    def evaluate():
-        r, J = closure.evaluate()
-        r[nc:] -= targets
-        return r * w, J * w[:, None]
-
-    r, J = evaluate()
-    lam = 1e-6
-    cost = r @ r
-    for _ in range(iterations):
-        H = J.T @ J
-        dv = np.linalg.solve(H + lam * np.diag(np.diag(H) + 1e-12), -J.T @ r)
-        q_new = closure.step(q, dv)
-        closure.set_positions(q_new)
-        r_new, J_new = evaluate()
-        if r_new @ r_new < cost:
-            q, r, J, cost = q_new, r_new, J_new, r_new @ r_new
-            lam = max(lam / 3, 1e-12)
-        else:
-            lam *= 4
+    def evaluate(x):
+        if last.get("x") is None or not np.array_equal(last["x"], x):
+            q = closure.step(q0, x) if np.any(x) else q0
             closure.set_positions(q)
-        if lam > 1e12:
-            break
-    closure.set_positions(q)
-    return q, r
+            r, J = closure.evaluate()
+            r[nc:] -= targets
+            last.update(x=x.copy(), q=q, r=r * w, J=J * w[:, None])
+        return last
+
+    nv = closure.nv
+    method = "lm" if closure.n_rows >= nv else "trf"
+    sol = least_squares(lambda x: evaluate(x)["r"], np.zeros(nv), jac=lambda x: evaluate(x)["J"],
+                        method=method, max_nfev=iterations * (nv + 1), xtol=1e-10, ftol=1e-10,
+                        gtol=1e-10)
+    best = evaluate(sol.x)
+    closure.set_positions(best["q"])
+    return best["q"], best["r"]

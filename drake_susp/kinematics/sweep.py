@@ -329,7 +329,7 @@ def _axle_columns(raw, wheels):
     cols["dY_P_mm"] = (P[:, 1] - P[i0, 1]) * 1e3
     cols["phi_Y_deg"] = phi_y * _DEG
     cols["phi_Z_deg"] = phi_z * _DEG
-    rates = _rpy_rates(phi_x, phi_y, phi_z, raw["omega"])
+    rates = km.rpy_rates(R, raw["omega"])
     with np.errstate(divide="ignore", invalid="ignore"):
         # undefined where the sweep does not roll the axle (parallel travel)
         cols["roll_steer_coeff"] = np.where(np.abs(rates[:, 0]) > 1e-9 * np.abs(rates).max(),
@@ -340,15 +340,3 @@ def _axle_columns(raw, wheels):
         cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
     cols["jacobian_rcond"] = raw["rcond"]
     return cols
-
-
-def _rpy_rates(r, p, y, omega):
-    """d(phi_X, phi_Y, phi_Z)/dparam from world angular velocity per unit
-    param, for R = Rz Ry Rx."""
-    cy, sy, cp, sp = np.cos(y), np.sin(y), np.cos(p), np.sin(p)
-    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
-    rd = (cy * wx + sy * wy) / cp
-    pd = -sy * wx + cy * wy
-    yd = wz + sp * rd
-    return np.column_stack([rd, pd, yd])
-

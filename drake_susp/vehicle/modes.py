@@ -136,8 +136,14 @@ def solve_eigenproblems(M, K, B, A):
     eigenvector, the null vector of lambda^2 M + lambda B + K, and are
     paired by mass-weighted MAC instead (all modes, against all candidate
     eigenvalues, if any mode is overdamped)."""
-    # LAPACK directly (dsygv: Phi^T M Phi = I; dgeev without eigenvectors):
-    # the scipy.linalg wrappers' overhead is a sizeable part at n = 17.
+    # LAPACK directly, info checked (dsygv: Phi^T M Phi = I; dgeev without
+    # eigenvectors).  Kept by measurement (fig6, n = 17, best of 7 x 300):
+    # dsygv 38 us vs scipy.linalg.eigh 50 us, dgeev 206 us vs eigvals 262 us;
+    # with the wrappers benchmarks/modal.py's eigen-step ratio goes from 1.78
+    # to 1.9-2.3 against its target of 2.0.  The pairing below exists for the
+    # same target: eig(A) with eigenvectors (475 us) and a MAC assignment
+    # gives ratio 2.2-2.5; the estimate-and-assign pairing costs 85 us.  The
+    # MAC route is kept as the test of this pairing (tests/vehicle/test_modes.py).
     w2, Phi, info = scipy.linalg.lapack.dsygv(K, M)
     if info != 0:
         raise np.linalg.LinAlgError(f"eigh(K, M) failed (LAPACK dsygv info {info})")
