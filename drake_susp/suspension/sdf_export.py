@@ -38,6 +38,7 @@ rounding (~1e-16).
 
 import argparse
 import sys
+import xml.etree.ElementTree as ET
 from importlib import resources
 from pathlib import Path
 
@@ -53,6 +54,7 @@ __all__ = ["MakeSdfString", "WriteSdf", "sdf_dir", "shipped_sdf_path", "main",
 
 SDF_VERSION = "1.9"
 DRAKE_XMLNS = "http://drake.mit.edu"
+ET.register_namespace("drake", DRAKE_XMLNS)
 _SDF_PACKAGE = "drake_susp.sdf"
 #: The repository's ``sdf/`` directory (package ``drake_susp.sdf`` once installed).
 _REPO_SDF_DIR = Path(__file__).resolve().parents[2] / "sdf"
@@ -86,14 +88,25 @@ def _vec(v):
     return " ".join(_num(x) for x in v)
 
 
-def _pose(X, relative_to):
-    """``<pose>`` of the 4x4 transform X: translation [m] and quaternion
-    (x y z w) of its rotation."""
+def _pose(parent, X, relative_to=None):
+    """Append a ``<pose>`` of the 4x4 transform X to ``parent``: translation
+    [m] and quaternion (x y z w) of its rotation."""
     q = RotationMatrix(X[:3, :3]).ToQuaternion()
     if q.w() < 0:
         q.set_wxyz(-q.wxyz())
-    return (f'<pose relative_to="{relative_to}" rotation_format="quat_xyzw">'
-            f'{_vec(X[:3, 3])} {_vec([q.x(), q.y(), q.z(), q.w()])}</pose>')
+    attrs = {"relative_to": relative_to} if relative_to is not None else {}
+    attrs["rotation_format"] = "quat_xyzw"
+    return _sub(parent, "pose", f"{_vec(X[:3, 3])} {_vec([q.x(), q.y(), q.z(), q.w()])}", **attrs)
+
+
+def _sub(parent, tag, text=None, **attrs):
+    """Append element ``tag`` (``drake:`` prefix allowed) to ``parent``."""
+    if tag.startswith("drake:"):
+        tag = f"{{{DRAKE_XMLNS}}}{tag[6:]}"
+    e = ET.SubElement(parent, tag, attrs)
+    if text is not None:
+        e.text = text
+    return e
 
 
 def _comment(text):
@@ -126,108 +139,93 @@ def _chrono_derived(spec):
 # -- writer ---------------------------------------------------------------
 def MakeSdfString(topology, spec):
     """SDFormat 1.9 XML of ``topology`` (from :func:`MakeTopology` of
-    ``spec``).  The model is named ``spec.name``; see the module docstring
+    ``spec``), built with ``xml.etree.ElementTree`` (so names and text are
+    escaped).  The model is named ``spec.name``; see the module docstring
     for the mapping.  Returns the file text (ends with a newline)."""
-    out = ['<?xml version="1.0"?>', "<!--"]
     base = spec.extra.get("variant_of")
     extends = f" (extends {Path(base).name})" if base else ""
-    out.append(f"  {spec.name}.sdf: GENERATED from {_data_file_label(spec)}{extends} by "
-               "drake_susp.suspension.sdf_export.")
-    out.append("  Do not edit; regenerate with `python -m drake_susp.suspension.sdf_export`.")
+    head = [f"{spec.name}.sdf: GENERATED from {_data_file_label(spec)}{extends} by "
+            "drake_susp.suspension.sdf_export.",
+            "Do not edit; regenerate with `python -m drake_susp.suspension.sdf_export`."]
     if spec.citation:
-        out.append(f"  Source: {_comment(spec.citation)}")
+        head.append(f"Source: {spec.citation}")
     if _chrono_derived(spec):
-        out.append(f"  {_CHRONO_NOTICE}")
-    out.append("  Units: m, kg, kg*m^2, N/m, N*s/m, N*m/rad; axes ISO 8855.")
-    out.append("-->")
-    out.append(f'<sdf version="{SDF_VERSION}" xmlns:drake="{DRAKE_XMLNS}">')
-    out.append(f'  <model name="{spec.name}">')
+        head.append(_CHRONO_NOTICE)
+    head.append("Units: m, kg, kg*m^2, N/m, N*s/m, N*m/rad; axes ISO 8855.")
+    root = ET.Element("sdf", version=SDF_VERSION)
+    model = _sub(root, "model", name=spec.name)
     for b in topology.bodies:
-        out.extend(_link(b))
+        _link(model, b)
     for j in topology.joints:
-        out.extend(_joint(j))
+        _joint(model, j)
     for t in topology.top_mount_springs:
-        frame = f"{t.name}_F"
-        out.append(f'    <frame name="{frame}" attached_to="{t.body_A}">')
-        out.append(f"      {_pose(t.X_AF, t.body_A)}")
-        out.append("    </frame>")
+        _pose(_sub(model, "frame", name=f"{t.name}_F", attached_to=t.body_A), t.X_AF, t.body_A)
     for c in topology.balls:
-        out += _block("drake:ball_constraint", {"name": c.name, "link": c.link},
-                      [("drake:ball_constraint_body_A", c.body_A),
-                       ("drake:ball_constraint_body_B", c.body_B),
-                       ("drake:ball_constraint_p_AP", _vec(c.p_AP)),
-                       ("drake:ball_constraint_p_BQ", _vec(c.p_BQ))])
+        e = _sub(model, "drake:ball_constraint", name=c.name, link=c.link)
+        for key, value in (("body_A", c.body_A), ("body_B", c.body_B),
+                           ("p_AP", _vec(c.p_AP)), ("p_BQ", _vec(c.p_BQ))):
+            _sub(e, f"drake:ball_constraint_{key}", value)
     for sd in topology.springs:
-        tag = "drake:linear_spring_damper"
-        out += _block(tag, {"name": sd.name},
-                      [(f"{tag}_{key}", value) for key, value in (
-                          ("body_A", sd.body_A), ("body_B", sd.body_B),
-                          ("p_AP", _vec(sd.p_AP)), ("p_BQ", _vec(sd.p_BQ)),
-                          ("free_length", _num(sd.free_length_m)),
-                          ("stiffness", _num(sd.stiffness_N_per_m)),
-                          ("damping", _num(sd.damping_N_s_per_m)))])
+        e = _sub(model, "drake:linear_spring_damper", name=sd.name)
+        for key, value in (("body_A", sd.body_A), ("body_B", sd.body_B),
+                           ("p_AP", _vec(sd.p_AP)), ("p_BQ", _vec(sd.p_BQ)),
+                           ("free_length", _num(sd.free_length_m)),
+                           ("stiffness", _num(sd.stiffness_N_per_m)),
+                           ("damping", _num(sd.damping_N_s_per_m))):
+            _sub(e, f"drake:linear_spring_damper_{key}", value)
     for t in topology.top_mount_springs:
-        out += _block("drake:linear_bushing_rpy", {"name": t.name},
-                      [("drake:bushing_frameA", f"{t.name}_F"),
-                       ("drake:bushing_frameC", t.body_B),
-                       ("drake:bushing_torque_stiffness", _vec(t.torque_stiffness_N_m_per_rad)),
-                       ("drake:bushing_torque_damping", _vec(t.torque_damping_N_m_s_per_rad)),
-                       ("drake:bushing_force_stiffness", _vec(t.force_stiffness_N_per_m)),
-                       ("drake:bushing_force_damping", _vec(t.force_damping_N_s_per_m))])
-    out.append("  </model>")
-    out.append("</sdf>")
-    return "\n".join(out) + "\n"
+        e = _sub(model, "drake:linear_bushing_rpy", name=t.name)
+        for key, value in (("frameA", f"{t.name}_F"), ("frameC", t.body_B),
+                           ("torque_stiffness", _vec(t.torque_stiffness_N_m_per_rad)),
+                           ("torque_damping", _vec(t.torque_damping_N_m_s_per_rad)),
+                           ("force_stiffness", _vec(t.force_stiffness_N_per_m)),
+                           ("force_damping", _vec(t.force_damping_N_s_per_m))):
+            _sub(e, f"drake:bushing_{key}", value)
+    ET.indent(root, space="  ")
+    comment = "\n".join(f"  {_comment(line)}" for line in head)
+    return ('<?xml version="1.0"?>\n<!--\n' + comment + "\n-->\n"
+            + ET.tostring(root, encoding="unicode") + "\n")
 
 
-def _block(tag, attrs, children):
-    """Lines of a ``<tag attrs>`` element (indent 4) with text children."""
-    head = " ".join([tag] + [f'{k}="{v}"' for k, v in attrs.items()])
-    return [f"    <{head}>"] + [f"      <{c}>{text}</{c}>" for c, text in children] + \
-        [f"    </{tag}>"]
-
-
-def _link(b):
+def _link(model, b):
     I = b.I_B
-    return [f'    <link name="{b.name}">',
-            f"      {_pose(b.X_WB0, '__model__')}",
-            "      <inertial>",
-            f"        <pose>{_vec(b.com_B)} 0 0 0</pose>",
-            f"        <mass>{_num(b.mass)}</mass>",
-            "        <inertia>",
-            f"          <ixx>{_num(I[0, 0])}</ixx><ixy>{_num(I[0, 1])}</ixy>"
-            f"<ixz>{_num(I[0, 2])}</ixz>",
-            f"          <iyy>{_num(I[1, 1])}</iyy><iyz>{_num(I[1, 2])}</iyz>",
-            f"          <izz>{_num(I[2, 2])}</izz>",
-            "        </inertia>",
-            "      </inertial>",
-            "    </link>"]
+    link = _sub(model, "link", name=b.name)
+    _pose(link, b.X_WB0, "__model__")
+    inertial = _sub(link, "inertial")
+    _sub(inertial, "pose", f"{_vec(b.com_B)} 0 0 0")
+    _sub(inertial, "mass", _num(b.mass))
+    inertia = _sub(inertial, "inertia")
+    for key, (r, c) in (("ixx", (0, 0)), ("ixy", (0, 1)), ("ixz", (0, 2)),
+                        ("iyy", (1, 1)), ("iyz", (1, 2)), ("izz", (2, 2))):
+        _sub(inertia, key, _num(I[r, c]))
 
 
-def _axis(tag, xyz):
-    return [f"      <{tag}>",
-            f"        <xyz>{_vec(xyz)}</xyz>",
-            "        <limit><effort>0</effort></limit>",
-            f"      </{tag}>"]
+def _axis(joint, tag, xyz):
+    axis = _sub(joint, tag)
+    _sub(axis, "xyz", _vec(xyz))
+    _sub(_sub(axis, "limit"), "effort", "0")
 
 
 _SDF_JOINT_TYPE = {"weld": "fixed", "revolute": "revolute", "prismatic": "prismatic",
                    "universal": "universal"}
 
 
-def _joint(j):
+def _joint(model, j):
     if j.kind == "rpy_floating":
-        return [f"    <!-- {j.name}: {j.child} is a free body (no SDFormat joint) -->"]
+        model.append(ET.Comment(f" {_comment(f'{j.name}: {j.child} is a free body')} "
+                                "(no SDFormat joint) "))
+        return
     if j.kind not in _SDF_JOINT_TYPE:
         raise ValueError(f"joint '{j.name}': kind '{j.kind}' has no SDFormat equivalent")
-    lines = [f'    <joint name="{j.name}" type="{_SDF_JOINT_TYPE[j.kind]}">',
-             f"      <parent>{j.parent}</parent>",
-             f"      <child>{j.child}</child>",
-             f"      {_pose(j.X_CM, j.child)}"]
+    joint = _sub(model, "joint", name=j.name, type=_SDF_JOINT_TYPE[j.kind])
+    _sub(joint, "parent", j.parent)
+    _sub(joint, "child", j.child)
+    _pose(joint, j.X_CM, j.child)
     if j.kind in ("revolute", "prismatic"):
-        lines += _axis("axis", j.axis_F)
+        _axis(joint, "axis", j.axis_F)
     elif j.kind == "universal":
-        lines += _axis("axis", [1.0, 0.0, 0.0]) + _axis("axis2", [0.0, 1.0, 0.0])
-    return lines + ["    </joint>"]
+        _axis(joint, "axis", [1.0, 0.0, 0.0])
+        _axis(joint, "axis2", [0.0, 1.0, 0.0])
 
 
 def _as_spec(model):

@@ -181,3 +181,23 @@ def test_drifted_ball_point_is_detected(routes, name, tmp_path):
     bad = dict(_disagreements(ra, rb))
     assert bad, "a 0.1 mm drift of a ball-joint point went undetected"
     assert max(bad.get(k, 0.0) for k in ("camber_deg", "toe_deg", "dy_wc_mm")) > 1e-4
+
+
+def test_names_are_escaped_and_parse_back(tmp_path):
+    """The SDF is built with ElementTree: a model name with XML specials and
+    a comment-breaking '--' give well-formed XML whose names read back."""
+    import dataclasses
+    import xml.etree.ElementTree as ET
+
+    from drake_susp.suspension.loader import load_suspension
+    from drake_susp.suspension.sdf_export import DRAKE_XMLNS, MakeSdfString
+    from drake_susp.suspension.topology import MakeTopology
+
+    spec = load_suspension("macpherson_405")
+    odd = dataclasses.replace(spec, name='mac<&>"pherson', citation="a -- b --> c")
+    text = MakeSdfString(MakeTopology(odd), odd)
+    root = ET.fromstring(text.split("-->\n", 1)[1])
+    assert root.find("model").get("name") == 'mac<&>"pherson'
+    ET.fromstring(text.replace('<?xml version="1.0"?>\n', ""))      # the comment is valid too
+    balls = root.find("model").findall(f"{{{DRAKE_XMLNS}}}ball_constraint")
+    assert [b.get("link") for b in balls] == [b.link for b in MakeTopology(spec).balls]
