@@ -33,7 +33,7 @@ than raising.
 """
 
 import numpy as np
-from pydrake.math import RollPitchYaw, RotationMatrix
+from pydrake.math import RollPitchYaw
 
 __all__ = [
     # wheel-plane geometry
@@ -432,34 +432,47 @@ def rotation_from_rpy(phi_x, phi_y, phi_z):
     return R.reshape(x.shape + (3, 3))
 
 
-def rpy_from_rotation(R):
-    """Inverse of :func:`rotation_from_rpy`: ``(phi_x, phi_y, phi_z)`` [rad],
-    by Drake's ``RollPitchYaw(RotationMatrix)``.
+def rpy_from_rotation(R, gimbal_tol=1e-9):
+    """Inverse of :func:`rotation_from_rpy`: ``(phi_x, phi_y, phi_z)`` [rad].
 
     ``R``: ``(3, 3)`` or ``(N, 3, 3)`` rotation matrices.  Ranges:
-    ``phi_x, phi_z`` in (-pi, pi], ``phi_y`` in [-pi/2, pi/2]; at gimbal
-    lock Drake's choice of the (not unique) angles.  About 4 us per matrix
-    on this machine (0.4 ms for a 101-point sweep)."""
+    ``phi_x, phi_z`` in (-pi, pi], ``phi_y`` in [-pi/2, pi/2].  At gimbal
+    lock (``|cos phi_y| <= gimbal_tol``) ``phi_x`` is set to 0 and the whole
+    rotation about the (then coincident) X/Z axes is put into ``phi_z``.
+
+    Hand-written (vectorised) on purpose, measured on this machine: Drake's
+    ``RollPitchYaw(RotationMatrix(R))`` costs 6.4 us per matrix in a Python
+    loop (9.9 us with the rates of :func:`rpy_rates`) against about 0.1 us
+    here, which made axle sweeps 15 % slower (0.074 -> 0.086 ms per point);
+    ``scipy.spatial.transform.Rotation`` is vectorised but importing
+    scipy.spatial costs 0.2-0.45 s of start-up.  Both libraries are the
+    tests' reference for these functions.
+    """
     R = np.asarray(R, dtype=float)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
         raise ValueError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
-    rpy = np.array([RollPitchYaw(RotationMatrix(r)).vector() for r in R.reshape(-1, 3, 3)])
-    rpy = rpy.reshape(R.shape[:-2] + (3,))
-    return _scalar_out(rpy[..., 0]), _scalar_out(rpy[..., 1]), _scalar_out(rpy[..., 2])
+    cy = np.hypot(R[..., 0, 0], R[..., 1, 0])
+    phi_y = np.arctan2(-R[..., 2, 0], cy)
+    lock = cy <= gimbal_tol
+    phi_x = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
+    # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
+    phi_z = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
+                     np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    return _scalar_out(phi_x), _scalar_out(phi_y), _scalar_out(phi_z)
 
 
-def rpy_rates(R, omega):
+def rpy_rates(phi_y, phi_z, omega):
     """d(phi_X, phi_Y, phi_Z)/dt [rad/s] (or per unit parameter) from the
-    world angular velocity ``omega`` [rad/s], for rotations ``R`` (N, 3, 3)
-    and ``omega`` (N, 3), by Drake's
-    ``RollPitchYaw.CalcRpyDtFromAngularVelocityInParent``.  NaN at gimbal
-    lock, where the rates are not defined."""
-    out = np.full((len(R), 3), np.nan)
-    for i, (r, w) in enumerate(zip(R, omega)):
-        rpy = RollPitchYaw(RotationMatrix(r))
-        if abs(np.cos(rpy.pitch_angle())) > 1e-9:
-            out[i] = rpy.CalcRpyDtFromAngularVelocityInParent(w)
-    return out
+    world angular velocity ``omega`` (N, 3) [rad/s], for R = Rz Ry Rx at
+    pitch ``phi_y`` and yaw ``phi_z`` (N,) [rad] (what Drake's
+    ``RollPitchYaw.CalcRpyDtFromAngularVelocityInParent`` computes;
+    vectorised for the reason given in :func:`rpy_from_rotation`)."""
+    cz, sz, cp, sp = np.cos(phi_z), np.sin(phi_z), np.cos(phi_y), np.sin(phi_y)
+    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
+    rd = (cz * wx + sz * wy) / cp
+    pd = -sz * wx + cz * wy
+    yd = wz + sp * rd
+    return np.column_stack([rd, pd, yd])
 
 
 # --------------------------------------------------------------------------

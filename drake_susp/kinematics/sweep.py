@@ -329,7 +329,7 @@ def _axle_columns(raw, wheels):
     cols["dY_P_mm"] = (P[:, 1] - P[i0, 1]) * 1e3
     cols["phi_Y_deg"] = phi_y * _DEG
     cols["phi_Z_deg"] = phi_z * _DEG
-    rates = km.rpy_rates(R, raw["omega"])
+    rates = km.rpy_rates(phi_y, phi_z, raw["omega"])
     with np.errstate(divide="ignore", invalid="ignore"):
         # undefined where the sweep does not roll the axle (parallel travel)
         cols["roll_steer_coeff"] = np.where(np.abs(rates[:, 0]) > 1e-9 * np.abs(rates).max(),

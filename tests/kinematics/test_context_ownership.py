@@ -99,3 +99,23 @@ def test_model_and_results_are_immutable():
         result.columns = {}
     # two calls give two contexts: nothing is shared through the model
     assert model.CreateContext() is not model.CreateContext()
+
+
+def test_rpy_angles_and_rates_match_drake():
+    """The vectorised RPY helpers against Drake's RollPitchYaw (an
+    independent implementation), away from gimbal lock."""
+    from pydrake.math import RollPitchYaw, RotationMatrix
+
+    from drake_susp.kinematics import metrics as km
+
+    rng = np.random.default_rng(3)
+    ang = rng.uniform([-3, -1.4, -3], [3, 1.4, 3], (50, 3))
+    omega = rng.standard_normal((50, 3))
+    R = km.rotation_from_rpy(ang[:, 0], ang[:, 1], ang[:, 2])
+    back = np.column_stack(km.rpy_from_rotation(R))
+    rates = km.rpy_rates(back[:, 1], back[:, 2], omega)
+    for i in range(50):
+        rpy = RollPitchYaw(RotationMatrix(R[i]))
+        np.testing.assert_allclose(back[i], rpy.vector(), atol=1e-12)
+        np.testing.assert_allclose(rates[i], rpy.CalcRpyDtFromAngularVelocityInParent(omega[i]),
+                                   rtol=1e-12, atol=1e-12)
