@@ -250,6 +250,11 @@ class _Parser(Checker):
         self.source_points = {k: self.vector(v, f"hardpoints.{k}") for k, v in hp.items()}
         self.points = {k: self.to_iso(v) for k, v in self.source_points.items()}
         guided = self.guided_body(self.require(raw, "guided_body", ""))
+        sides = sorted(w.side for w in guided.wheels)
+        if (len(sides) != 1) if template == "independent" else (sides != ["left", "right"]):
+            need = "one wheel" if template == "independent" else "a left and a right wheel"
+            self.fail("guided_body.wheels", f"a '{template}' suspension needs {need}, "
+                      f"got {', '.join(sides)}")
         links = self.links(self.require(raw, "links", ""), guided)
         forces = self.forces(self.sequence(raw.get("force_elements") or [], "force_elements",
                                            what="force elements"), guided, links)

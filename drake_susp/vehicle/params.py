@@ -369,6 +369,7 @@ def vehicle_parameters_from_dict(raw, source="<memory>", inherited=()):
     for key in SCHEMES[scheme]:
         if key not in values:
             raise SuspensionDataError(source, key, f"missing (required by {scheme})")
+    _check_inertia_triangles(check, values)
     seats = []
     if scheme == "kunchev_fig5":
         seats = _seats(source, seat_values, check.mapping(raw.get("layout") or {}, "layout"))
@@ -382,6 +383,26 @@ def vehicle_parameters_from_dict(raw, source="<memory>", inherited=()):
     return VehicleParameters(scheme=scheme, values=values, sources=sources, references=refs,
                              seats=seats, path=str(source),
                              description=str(raw.get("description", "")).strip())
+
+
+#: Central principal moments (x, y, z) of each body the schemes build.
+_INERTIA_TRIPLES = (("J0x", "J0y", "J0z"), ("Jpxf", "Jpyf", "Jpzf"), ("Jpxb", "Jpyb", "Jpzb"),
+                    ("Jgrx", "Jgry", "Jgrx"))
+
+
+def _check_inertia_triangles(check, values):
+    """Principal moments of a rigid body obey the triangle inequality
+    (each at most the sum of the other two); refuse them by name before
+    Drake does."""
+    for keys in _INERTIA_TRIPLES:
+        if not all(k in values for k in keys):
+            continue
+        J = [values[k] for k in keys]
+        for i in range(3):
+            if J[i] > (J[(i + 1) % 3] + J[(i + 2) % 3]) * (1 + 1e-12):
+                names = ", ".join(dict.fromkeys(keys))
+                check.fail(names, f"principal moments {tuple(J)} kg*m^2 are not those of a "
+                           f"rigid body: {keys[i]} exceeds the sum of the other two")
 
 
 def _seats(source, seat_values, layout):

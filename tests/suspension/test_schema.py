@@ -168,3 +168,29 @@ def test_modal_cli_exits_2_for_a_huge_mass(tmp_path, capsys):
     assert main(["modal", str(path), "--no-ride"]) == 2
     err = capsys.readouterr().err
     assert f"{path}: field 'm_s'" in err and "Traceback" not in err
+
+
+def test_rigid_axle_needs_both_wheels(tmp_path):
+    raw = _raw(resolve_model_path("axle_2s1c"))
+    del raw["guided_body"]["wheels"][1]
+    path = tmp_path / "a.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    with pytest.raises(SuspensionDataError, match="needs a left and a right wheel"):
+        load_suspension(str(path))
+
+
+@pytest.mark.parametrize("model, edit, names", [
+    ("kunchev_fig1", {"J0x": 5.0}, "J0x, J0y, J0z"),      # 5 + 1800 < 2000
+    ("kunchev_fig3", {"Jgry": 1e3}, "Jgrx, Jgry"),
+])
+def test_vehicle_inertias_must_be_a_rigid_body(tmp_path, model, edit, names):
+    """Drake refused these with a bare 'IsPhysicallyValid' RuntimeError."""
+    shipped = resolve_vehicle_file(model)
+    raw = _raw(shipped)
+    raw["extends"] = str(shipped.parent / raw["extends"])
+    raw["parameters"].update(edit)
+    path = tmp_path / "v.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    with pytest.raises(SuspensionDataError) as info:
+        load_vehicle_parameters(path)
+    assert info.value.field == names and "not those of a rigid body" in info.value.reason
