@@ -145,6 +145,9 @@ def read_yaml(path, max_bytes=MAX_BYTES, max_depth=MAX_DEPTH):
     """Read the data file ``path``: a mapping at top level, or one
     SuspensionDataError naming the file (and the line where known)."""
     path = Path(path)
+    if path.exists() and not path.is_file():
+        raise SuspensionDataError(path, "file", "not a regular file (a directory, device or "
+                                  "pipe); give a YAML data file")
     try:
         with open(path, "rb") as f:
             data = f.read(max_bytes + 1)
@@ -185,7 +188,7 @@ def resolve_data_file(name_or_path, kind, relative_to=None, listed=None):
             if candidate.is_file():
                 return candidate
     if path.suffix in (".yaml", ".yml") or path.exists():
-        if not path.is_file():
+        if not path.exists():
             raise SuspensionDataError(path, "file", "no such file")
         return path
     candidate = _data_root(kind) / f"{text}.yaml"

@@ -147,3 +147,15 @@ def test_extends_cycle_is_refused(tmp_path):
     b.write_text("extends: a.yaml\nname: b\n")
     with pytest.raises(SuspensionDataError, match="cycle"):
         load_suspension(str(a))
+
+
+@pytest.mark.parametrize("make", ["directory", "fifo"])
+def test_special_files_are_refused_without_reading(tmp_path, make):
+    import os
+    path = tmp_path / "m.yaml"
+    if make == "directory":
+        path.mkdir()
+    else:
+        os.mkfifo(path)                 # opening it would block
+    _refused(load_suspension, path, "not a regular file")
+    _refused(load_vehicle_parameters, path, "not a regular file")
