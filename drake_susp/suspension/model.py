@@ -72,12 +72,6 @@ class SuspensionModel:
     def n_locked(self):
         return 0 if self.rack_index is None else 1
 
-    @property
-    def context(self):
-        """A new default Context of the plant, owned by the caller (the
-        model keeps none; same as :meth:`CreateContext`)."""
-        return self.CreateContext()
-
     def CreateContext(self):
         """A new default Context of the plant, owned by the caller."""
         return self.plant.CreateDefaultContext()

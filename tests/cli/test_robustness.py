@@ -114,7 +114,7 @@ def test_multilink_steer_axis_from_finite_differences():
     closure.set_positions(q0)
     r0, _ = closure.evaluate()
     L0 = r0[closure.n_constraints]
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     body = plant.GetBodyByName(model.guided)
     W_B = model.carrier_points[model.spec.guided.wheels[0].center_point]
     h = 1e-5
