@@ -1,0 +1,368 @@
+"""Prescribed-motion inverse dynamics with loop closures.
+
+Along a loop-closed path (q, v, vdot) from the kinematics, solve
+
+    M vdot + C(q, v) - tau_g - tau_forces = B u + J_c^T lambda
+
+for the driving forces u (the vertical road force at each contact patch,
+or at each wheel centre: a post) and the constraint multipliers lambda
+(three per ball constraint, one per locked input).  The left side is
+Drake's ``CalcInverseDynamics`` with the force elements (gravity, springs,
+dampers, the top-mount bushing) as applied forces; it ignores the loop
+constraints, which enter through J_c (the loop-closure Jacobian).  The
+square matrix [B, J_c^T] is factorised once per sample; a reciprocal
+condition below ``SolveOptions.singular_rcond`` is reported (redundant or
+singular constraint set), never solved by least squares.
+
+The reaction wrench of every tree joint and ball constraint then follows
+from Newton-Euler body by body (tip to base).  Frames and signs: see
+:class:`JointLoadsResult` and docs/loads.md.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
+
+from drake_susp.core.errors import SingularConfigurationError, UsageError
+from drake_susp.core.linalg import lu_factor, lu_rcond, lu_solve
+from drake_susp.kinematics.metrics import contact_point
+from drake_susp.kinematics.position import SolveOptions
+from drake_susp.loads import wrenches as wr
+
+__all__ = ["Reaction", "JointLoadsResult", "ComputeJointLoads", "RedundantConstraintError",
+           "DRIVES", "LoadSolver"]
+
+#: Where the driving force acts: vertically at the rigid-tyre contact patch
+#: (a point of the carrier) or at the wheel centre (a post).
+DRIVES = ("contact_patch", "wheel_center")
+_KV = JacobianWrtVariable.kV
+_ZERO3 = np.zeros(3)
+
+
+class RedundantConstraintError(SingularConfigurationError):
+    """The constraint set is redundant or singular: the multipliers are not
+    unique (or do not exist) and no least-squares answer is given."""
+
+
+@dataclass
+class Reaction:
+    """Reaction at one joint or constraint, on the *outboard* body (the
+    tree joint's child; a ball constraint's guided-body side) exerted by the
+    inboard one; the inboard body receives the opposite wrench at the same
+    point.
+
+    ``kind``: Drake joint type name, 'ball' or 'support'; ``inboard``,
+    ``outboard``: body names; ``p_W`` (N, 3) [m] the point (a joint's child
+    frame origin Jc, a ball's point); ``F_W``, ``M_W`` (N, 3) [N, N*m] force
+    and moment about ``p_W`` in world axes; ``R_WJ`` (N, 3, 3) the joint
+    frame (Jc; world for balls), ``F_J``, ``M_J`` the same in it (Drake's
+    reaction-port convention F_CJc_Jc)."""
+    name: str
+    kind: str
+    inboard: str
+    outboard: str
+    p_W: np.ndarray
+    F_W: np.ndarray
+    M_W: np.ndarray
+    R_WJ: np.ndarray
+
+    @property
+    def F_J(self):
+        return np.einsum("nji,nj->ni", self.R_WJ, self.F_W)
+
+    @property
+    def M_J(self):
+        return np.einsum("nji,nj->ni", self.R_WJ, self.M_W)
+
+    @property
+    def wrench_O(self):
+        """(N, 6) [F, M about the world origin] on the outboard body."""
+        return np.concatenate([self.F_W, self.M_W + np.cross(self.p_W, self.F_W)], axis=1)
+
+
+@dataclass
+class JointLoadsResult:
+    """Joint loads along a motion or in a static load case.
+
+    ``t_s`` (N,) [s] (case index for load cases); ``travel_m`` (N,) the
+    prescribed travel; ``reactions``: name -> :class:`Reaction` for every
+    tree joint that carries load (welds, revolute, prismatic, universal) and
+    every ball constraint (``<link>_ball``); ``chassis``: the total wrench
+    the suspension applies to the chassis (ground body, excluding its own
+    weight), a Reaction at the world origin; ``drive_force_N`` (N, nw) the
+    upward road force on each wheel (left first); ``drive_point_m`` (N, nw,
+    3) where it acts; ``lock_force_N`` (N, n_locked) the force on the
+    steering rack along its axis; ``multipliers`` (N, n_c) raw lambda in
+    closure-row order (ball rows: force on the link at its ball point, the
+    guided body gets minus); ``elements``: name -> dict of (N,) arrays
+    (``tension_N`` positive pulling the ends together, ``length_m``,
+    ``rate_mps``; the bushing's ``torque_Nm`` (N, 3) on the strut, world);
+    ``rcond`` (N,) reciprocal condition of [B, J_c^T]; ``energy``: the
+    work-energy terms (see :func:`drake_susp.loads.energy.work_energy_road_force`)."""
+    model: str
+    drive: str
+    t_s: np.ndarray
+    travel_m: np.ndarray
+    reactions: dict
+    chassis: Reaction
+    drive_force_N: np.ndarray
+    drive_point_m: np.ndarray
+    lock_force_N: np.ndarray
+    multipliers: np.ndarray
+    elements: dict
+    rcond: np.ndarray
+    kinematics: object = field(default=None, repr=False)
+    table: object = field(default=None, repr=False)
+    wheel_sides: tuple = ()
+
+    def reaction(self, name):
+        if name not in self.reactions:
+            raise UsageError(f"unknown joint '{name}'; known: {', '.join(self.reactions)}")
+        return self.reactions[name]
+
+
+class LoadSolver:
+    """Per-model setup shared by the time-history and load-case solvers:
+    the closure (balls + locks), body table, force elements, wheels."""
+
+    def __init__(self, model, drive="contact_patch", options=SolveOptions()):
+        if drive not in DRIVES:
+            raise UsageError(f"drive '{drive}' is not one of {', '.join(DRIVES)}")
+        self.model, self.drive, self.options = model, drive, options
+        plant = self.plant = model.plant
+        self.ctx = model.context
+        self.closure = model.MakeClosure([])
+        self.table = wr.BodyTable.of(plant)
+        self.bodies = wr.sample_bodies(plant)
+        self.lines = wr.line_forces(plant)
+        self.bushings = wr.bushing_wrenches(plant)
+        self.wheels = sorted(model.spec.guided.wheels, key=lambda w: -w.sigma)
+        self.guided = plant.GetBodyByName(model.guided)
+        self.ig = int(self.guided.index())
+        self.nv = plant.num_velocities()
+        self.nc = self.closure.n_rows
+        self.nw = len(self.wheels)
+        self.forces = MultibodyForces(plant)
+        self.ball_bodies = [(self.table.index(b.body_A), np.asarray(b.p_AP, float),
+                             self.table.index(b.body_B), np.asarray(b.p_BQ, float))
+                            for b in self.closure.balls]
+        self.locks = []
+        for d in self.closure.drivers:        # joint locks (the steering rack)
+            j = next(j for j in self.table.joints if j["v"] == [d.index])
+            self.locks.append(j)
+
+    # -- drives and the linear solve (vectorized over samples) ------------
+    def drive_points(self, kin):
+        """World points (N, nw, 3) [m] where the drive forces act."""
+        cp = self.model.carrier_points
+        R, p = kin.R[:, self.ig], kin.p[:, self.ig]
+        out = []
+        for w in self.wheels:
+            W = p + np.einsum("nij,j->ni", R, cp[w.center_point])
+            if self.drive == "wheel_center":
+                out.append(W)
+            else:
+                a = np.einsum("nij,j->ni", R, w.spin_axis)
+                out.append(contact_point(W, a, W[:, 2] - w.loaded_radius))
+        return np.stack(out, axis=1)
+
+    def drive_matrix(self, J_g, p_g, p_C):
+        """B (N, nv, nw): generalized force per unit upward force at p_C,
+        from the guided body's spatial Jacobian J_g (N, 6, nv) at p_g."""
+        r = p_C - p_g[:, None, :]
+        # v_z at p = v_z(origin) + w . (r x e_z), r x e_z = (r_y, -r_x, 0)
+        B = J_g[:, None, 5] + r[..., 1:2] * J_g[:, None, 0] - r[..., 0:1] * J_g[:, None, 1]
+        return np.transpose(B, (0, 2, 1))
+
+    def constraint_jacobian(self, kin, J):
+        """J_c (N, nc, nv) in closure-row order: P minus Q of every ball
+        (P on body_A), then one unit row per locked joint."""
+        N = kin.p.shape[0]
+        Jc = np.zeros((N, self.nc, self.nv))
+        for k, (iA, pA, iB, pB) in enumerate(self.ball_bodies):
+            Jc[:, 3 * k:3 * k + 3] = kin.point_jacobian(J, iA, pA) - kin.point_jacobian(J, iB, pB)
+        for k, j in enumerate(self.locks):
+            Jc[:, 3 * len(self.ball_bodies) + k, j["v"][0]] = 1.0
+        return Jc
+
+    def solve(self, A, b, describe):
+        """Solve A x = b for every sample (A (N, m, m)), refusing a
+        reciprocal condition (2-norm) below ``singular_rcond``.  Returns (x, rcond)."""
+        if A.shape[1] != A.shape[2]:
+            raise RedundantConstraintError(
+                f"{self.model.spec.name}: {A.shape[2]} unknowns (drives and constraint rows) "
+                f"for {A.shape[1]} velocities: the constraint set is "
+                f"{'redundant' if A.shape[2] > A.shape[1] else 'incomplete'}")
+        sv = np.linalg.svd(A, compute_uv=False)
+        rcond = sv[:, -1] / sv[:, 0]
+        bad = np.flatnonzero(~(rcond >= self.options.singular_rcond))
+        if bad.size:
+            self.explain_singular(A[bad[0]], describe(bad[0]), rcond[bad[0]])
+        return np.linalg.solve(A, b[..., None])[..., 0], rcond
+
+    def row_names(self):
+        names = [f"drive_{w.side}" for w in self.wheels]
+        names += self.closure.link_of_row
+        return names
+
+    def explain_singular(self, A, where, rcond):
+        U, s, Vt = np.linalg.svd(A)
+        x = Vt[-1]
+        names = self.row_names()
+        weights = {}
+        for i, name in enumerate(names):
+            weights[name] = weights.get(name, 0.0) + x[i] ** 2
+        top = [k for k, v in sorted(weights.items(), key=lambda kv: -kv[1]) if v > 1e-6][:3]
+        raise RedundantConstraintError(
+            f"{self.model.spec.name}: the constraint set is redundant or singular at {where} "
+            f"(reciprocal condition {rcond:.1e}): {', '.join(repr(t) for t in top)} "
+            f"can carry a self-balanced load, so the joint loads are not unique")
+
+    # -- after the loop ---------------------------------------------------
+    def applied_wrenches(self, kin, x, p_C, bushing_F, gravity=True, line_tensions=None):
+        """Applied wrenches (N, nb, 6) about O: gravity, spring-dampers,
+        bushings, drives and constraint forces.  ``x`` (N, nw + nc) the
+        solved drives and multipliers; ``line_tensions`` overrides the
+        spring-damper tensions (static supports)."""
+        t = self.table
+        N, nb = kin.p.shape[0], len(t.names)
+        W = wr.gravity_wrenches(t, kin) if gravity else np.zeros((N, nb, 6))
+        elements = {}
+        for k, line in enumerate(self.lines):
+            length, rate, u, T, pP, pQ = wr.line_tension(kin, line)
+            if line_tensions is not None:
+                T = line_tensions[:, k]
+            F_Q = -T[:, None] * u                       # tension pulls Q towards P
+            W[:, line["B"]] += wr.point_wrench(F_Q, pQ)
+            W[:, line["A"]] -= wr.point_wrench(F_Q, pP)
+            elements[self._line_name(k)] = {
+                "tension_N": T, "length_m": length, "rate_mps": rate}
+        for e, F in zip(self.bushings, bushing_F):
+            iA = int(e.frameA().body().index())
+            iC = int(e.frameC().body().index())
+            W[:, iC] += F["C"]
+            W[:, iA] += F["A"]
+            elements[self._bushing_name(e)] = {"torque_Nm": F["torque"]}
+        nw = self.nw
+        for i in range(nw):
+            W[:, self.ig] += wr.point_wrench(x[:, i, None] * np.array([0.0, 0.0, 1.0]),
+                                             p_C[:, i])
+        lam = x[:, nw:]
+        for k, (iA, pA, iB, pB) in enumerate(self.ball_bodies):
+            f = lam[:, 3 * k:3 * k + 3]
+            P, _ = kin.point(iA, pA)
+            Q, _ = kin.point(iB, pB)
+            W[:, iA] += wr.point_wrench(f, P)
+            W[:, iB] -= wr.point_wrench(f, Q)
+        for k, j in enumerate(self.locks):
+            f = lam[:, 3 * len(self.ball_bodies) + k]
+            axis = self._joint_axis_W(kin, j)
+            p = kin.p[:, j["child"]]
+            W[:, j["child"]] += wr.point_wrench(f[:, None] * axis, p)
+            W[:, j["parent"]] -= wr.point_wrench(f[:, None] * axis, p)
+        return W, elements
+
+    def _line_name(self, k):
+        return self.model.springs[k][0] if k < len(self.model.springs) else f"line_{k}"
+
+    def _bushing_name(self, e):
+        name = e.frameA().name()
+        return name[:-2] if name.endswith("_F") else name
+
+    def _joint_axis_W(self, kin, j):
+        """World direction of a prismatic joint's axis (the lock's force)."""
+        joint = j["joint"]
+        axis_F = np.asarray(joint.translation_axis(), float)
+        X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame().rotation().matrix()
+        return np.einsum("nij,j->ni", kin.R[:, j["parent"]], X_PF @ axis_F)
+
+    def reactions(self, kin, W_app, x):
+        """Reaction objects of every load-carrying joint and ball, plus
+        the chassis wrench."""
+        t = self.table
+        net = wr.inertial_wrenches(t, kin) - W_app
+        Wj = wr.joint_wrenches(t, net)
+        out = {}
+        N = kin.p.shape[0]
+        chassis = None
+        for k, j in enumerate(t.joints):
+            if j["kind"] == "rpy_floating" or j["kind"] == "quaternion_floating":
+                continue
+            R_WC = kin.R[:, j["child"]]
+            R_WJ = np.einsum("nij,jk->nik", R_WC, j["X_CJc"][:3, :3])
+            p = kin.p[:, j["child"]] + np.einsum("nij,j->ni", R_WC, j["X_CJc"][:3, 3])
+            r = Reaction(j["name"], j["kind"], t.names[j["parent"]], t.names[j["child"]], p,
+                         Wj[:, k, :3], wr.shift_moment(Wj[:, k], p), R_WJ)
+            if j["name"] == "ground_weld":
+                continue
+            out[j["name"]] = r
+        # the suspension on the chassis: minus what the ground body needs from the world,
+        # less the ground body's own weight
+        ig = t.index("ground")
+        weld = next(k for k, j in enumerate(t.joints) if j["child"] == ig)
+        load = -Wj[:, weld] - wr.gravity_wrenches(t, kin)[:, ig]
+        chassis = Reaction("chassis", "total", "suspension", "ground", np.zeros((N, 3)),
+                           load[:, :3], load[:, 3:], np.broadcast_to(np.eye(3), (N, 3, 3)))
+        lam = x[:, self.nw:]
+        for k, (b, (iA, pA, iB, pB)) in enumerate(zip(self.closure.balls, self.ball_bodies)):
+            Q, _ = kin.point(iB, pB)
+            out[b.name] = Reaction(b.name, "ball", b.body_A, b.body_B, Q,
+                                   -lam[:, 3 * k:3 * k + 3], np.zeros((N, 3)),
+                                   np.broadcast_to(np.eye(3), (N, 3, 3)))
+        return out, chassis
+
+
+def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions()):
+    """Inverse dynamics along ``motion`` (a
+    :class:`~drake_susp.kinematics.motion.MotionResult` of ``model``):
+    returns a :class:`JointLoadsResult`.  ``drive``: 'contact_patch'
+    (vertical road force at the rigid-tyre contact point, the default) or
+    'wheel_center' (a post under the wheel centre)."""
+    s = LoadSolver(model, drive, options)
+    plant, ctx, closure = s.plant, s.ctx, s.closure
+    q, v, vdot = motion.q, motion.v, motion.vdot
+    N, nb, nw = q.shape[0], len(s.bodies), s.nw
+    tau = np.empty((N, s.nv))
+    bushing_F = [{"C": np.empty((N, 6)), "A": np.empty((N, 6)), "torque": np.empty((N, 3)),
+                  "pC": np.empty((N, 3)), "pA": np.empty((N, 3))} for _ in s.bushings]
+    forces = s.forces
+
+    def per_sample(n):
+        plant.CalcForceElementsContribution(ctx, forces)
+        tau[n] = plant.CalcInverseDynamics(ctx, vdot[n], forces)
+        for e, F in zip(s.bushings, bushing_F):
+            _store_bushing(plant, ctx, e, F, n)
+
+    kin, J = wr.SampleKinematics.gather(plant, ctx, s.bodies, q, v, vdot, per_sample)
+    plant.SetVelocities(ctx, np.zeros(s.nv))
+    for F in bushing_F:
+        for key in "CA":
+            F[key][:, 3:] += np.cross(F["p" + key], F[key][:, :3])
+    Jc = s.constraint_jacobian(kin, J)
+    p_C = s.drive_points(kin)
+    A = np.concatenate([s.drive_matrix(J[:, s.ig], kin.p[:, s.ig], p_C),
+                        np.transpose(Jc, (0, 2, 1))], axis=2)
+    describe = lambda n: f"t = {motion.t_s[n]:.4g} s (travel {motion.travel_m[n] * 1e3:+.3f} mm)"
+    x, rcond = s.solve(A, tau, describe)
+    W_app, elements = s.applied_wrenches(kin, x, p_C, bushing_F)
+    reactions, chassis = s.reactions(kin, W_app, x)
+    nl = len(s.locks)
+    return JointLoadsResult(model.spec.name, drive, np.asarray(motion.t_s, float),
+                            np.asarray(motion.travel_m, float), reactions, chassis,
+                            x[:, :nw], p_C, x[:, nw + s.nc - nl:], x[:, nw:], elements, rcond,
+                            kin, s.table, tuple(w.side for w in s.wheels))
+
+
+def _store_bushing(plant, ctx, e, F, n):
+    """Spatial forces of a roll-pitch-yaw bushing on its two bodies (about
+    O, world) and its torque on frame C."""
+    FC = e.CalcBushingSpatialForceOnFrameC(ctx)
+    FA = e.CalcBushingSpatialForceOnFrameA(ctx)
+    pC = e.frameC().CalcPoseInWorld(ctx).translation()
+    pA = e.frameA().CalcPoseInWorld(ctx).translation()
+    for key, Fs, p in (("C", FC, pC), ("A", FA, pA)):
+        F[key][n, :3] = Fs.translational()
+        F[key][n, 3:] = Fs.rotational()          # about p; shifted to O after the loop
+        F["p" + key][n] = p
+    F["torque"][n] = FC.rotational()
