@@ -95,7 +95,10 @@ def _advance(closure, prev, point, p_target, targets_of, dtargets, options, desc
         h = remaining if abs(h) >= abs(remaining) else h
         p = p_target if h == remaining else point.param + h
         dv = point.tangent * h
-        if prev is not None and prev.param != point.param:
+        # second-order predictor only from a step comparable to this one: two
+        # (nearly) coinciding samples, e.g. the repeated travels of a sine, give a
+        # roundoff "curvature" that can throw the guess onto another branch
+        if prev is not None and abs(point.param - prev.param) > 1e-3 * abs(h):
             curv = (point.tangent - prev.tangent) / (point.param - prev.param)
             dv = dv + 0.5 * curv * h * h
         q_guess = closure.step(point.q, dv)
