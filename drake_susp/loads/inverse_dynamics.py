@@ -87,8 +87,9 @@ class JointLoadsResult:
 
     ``t_s`` (N,) [s] (case index for load cases); ``travel_m`` (N,) the
     prescribed travel; ``reactions``: name -> :class:`Reaction` for every
-    tree joint that carries load (welds, revolute, prismatic, universal) and
-    every ball constraint (``<link>_ball``); ``chassis``: the total wrench
+    tree joint that carries load (prismatic, revolute, universal; a locked
+    joint's reaction includes the locking force along its axis) and every
+    ball constraint (``<link>_ball``); ``chassis``: the total wrench
     the suspension applies to the chassis (ground body, excluding its own
     weight), a Reaction at the world origin; ``drive_force_N`` (N, nw) the
     upward road force on each wheel (left first); ``drive_point_m`` (N, nw,
@@ -222,7 +223,8 @@ class LoadSolver:
     # -- after the loop ---------------------------------------------------
     def applied_wrenches(self, kin, x, p_C, bushing_F, gravity=True, line_tensions=None):
         """Applied wrenches (N, nb, 6) about O: gravity, spring-dampers,
-        bushings, drives and constraint forces.  ``x`` (N, nw + nc) the
+        bushings, drives and ball-constraint forces (the locks' forces stay
+        in their joints' reactions).  ``x`` (N, nw + nc) the
         solved drives and multipliers; ``line_tensions`` overrides the
         spring-damper tensions (static supports)."""
         t = self.table
@@ -255,12 +257,6 @@ class LoadSolver:
             Q, _ = kin.point(iB, pB)
             W[:, iA] += wr.point_wrench(f, P)
             W[:, iB] -= wr.point_wrench(f, Q)
-        for k, j in enumerate(self.locks):
-            f = lam[:, 3 * len(self.ball_bodies) + k]
-            axis = self._joint_axis_W(kin, j)
-            p = kin.p[:, j["child"]]
-            W[:, j["child"]] += wr.point_wrench(f[:, None] * axis, p)
-            W[:, j["parent"]] -= wr.point_wrench(f[:, None] * axis, p)
         return W, elements
 
     def _line_name(self, k):
@@ -269,13 +265,6 @@ class LoadSolver:
     def _bushing_name(self, e):
         name = e.frameA().name()
         return name[:-2] if name.endswith("_F") else name
-
-    def _joint_axis_W(self, kin, j):
-        """World direction of a prismatic joint's axis (the lock's force)."""
-        joint = j["joint"]
-        axis_F = np.asarray(joint.translation_axis(), float)
-        X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame().rotation().matrix()
-        return np.einsum("nij,j->ni", kin.R[:, j["parent"]], X_PF @ axis_F)
 
     def reactions(self, kin, W_app, x):
         """Reaction objects of every load-carrying joint and ball, plus
