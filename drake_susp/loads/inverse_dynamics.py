@@ -187,7 +187,7 @@ class LoadSolver:
             Jc[:, 3 * len(self.ball_bodies) + k, j["v"][0]] = 1.0
         return Jc
 
-    def solve(self, A, b, describe):
+    def solve(self, A, b, describe, names=None):
         """Solve A x = b for every sample (A (N, m, m)), refusing a
         reciprocal condition (2-norm) below ``singular_rcond``.  Returns (x, rcond)."""
         if A.shape[1] != A.shape[2]:
@@ -199,7 +199,8 @@ class LoadSolver:
         rcond = sv[:, -1] / sv[:, 0]
         bad = np.flatnonzero(~(rcond >= self.options.singular_rcond))
         if bad.size:
-            self.explain_singular(A[bad[0]], describe(bad[0]), rcond[bad[0]])
+            self.explain_singular(A[bad[0]], describe(bad[0]), rcond[bad[0]],
+                                  names or self.row_names())
         return np.linalg.solve(A, b[..., None])[..., 0], rcond
 
     def row_names(self):
@@ -207,10 +208,9 @@ class LoadSolver:
         names += self.closure.link_of_row
         return names
 
-    def explain_singular(self, A, where, rcond):
+    def explain_singular(self, A, where, rcond, names):
         U, s, Vt = np.linalg.svd(A)
         x = Vt[-1]
-        names = self.row_names()
         weights = {}
         for i, name in enumerate(names):
             weights[name] = weights.get(name, 0.0) + x[i] ** 2
@@ -221,19 +221,20 @@ class LoadSolver:
             f"can carry a self-balanced load, so the joint loads are not unique")
 
     # -- after the loop ---------------------------------------------------
-    def applied_wrenches(self, kin, x, p_C, bushing_F, gravity=True, line_tensions=None):
+    def applied_wrenches(self, kin, lam, F_C, p_C, bushing_F, line_tensions=None):
         """Applied wrenches (N, nb, 6) about O: gravity, spring-dampers,
-        bushings, drives and ball-constraint forces (the locks' forces stay
-        in their joints' reactions).  ``x`` (N, nw + nc) the
-        solved drives and multipliers; ``line_tensions`` overrides the
-        spring-damper tensions (static supports)."""
+        bushings, the forces ``F_C`` (N, nw, 3) at the drive points ``p_C``
+        on the guided body and the ball-constraint forces from ``lam`` (N,
+        nc) (the locks' forces stay in their joints' reactions).
+        ``line_tensions`` (N, n_lines) overrides the spring-damper tensions
+        where finite (static supports).  Returns (W, elements)."""
         t = self.table
         N, nb = kin.p.shape[0], len(t.names)
-        W = wr.gravity_wrenches(t, kin) if gravity else np.zeros((N, nb, 6))
+        W = wr.gravity_wrenches(t, kin)
         elements = {}
         for k, line in enumerate(self.lines):
             length, rate, u, T, pP, pQ = wr.line_tension(kin, line)
-            if line_tensions is not None:
+            if line_tensions is not None and np.isfinite(line_tensions[0, k]):
                 T = line_tensions[:, k]
             F_Q = -T[:, None] * u                       # tension pulls Q towards P
             W[:, line["B"]] += wr.point_wrench(F_Q, pQ)
@@ -246,11 +247,8 @@ class LoadSolver:
             W[:, iC] += F["C"]
             W[:, iA] += F["A"]
             elements[self._bushing_name(e)] = {"torque_Nm": F["torque"]}
-        nw = self.nw
-        for i in range(nw):
-            W[:, self.ig] += wr.point_wrench(x[:, i, None] * np.array([0.0, 0.0, 1.0]),
-                                             p_C[:, i])
-        lam = x[:, nw:]
+        for i in range(self.nw):
+            W[:, self.ig] += wr.point_wrench(F_C[:, i], p_C[:, i])
         for k, (iA, pA, iB, pB) in enumerate(self.ball_bodies):
             f = lam[:, 3 * k:3 * k + 3]
             P, _ = kin.point(iA, pA)
@@ -266,7 +264,7 @@ class LoadSolver:
         name = e.frameA().name()
         return name[:-2] if name.endswith("_F") else name
 
-    def reactions(self, kin, W_app, x):
+    def reactions(self, kin, W_app, lam):
         """Reaction objects of every load-carrying joint and ball, plus
         the chassis wrench."""
         t = self.table
@@ -293,7 +291,6 @@ class LoadSolver:
         load = -Wj[:, weld] - wr.gravity_wrenches(t, kin)[:, ig]
         chassis = Reaction("chassis", "total", "suspension", "ground", np.zeros((N, 3)),
                            load[:, :3], load[:, 3:], np.broadcast_to(np.eye(3), (N, 3, 3)))
-        lam = x[:, self.nw:]
         for k, (b, (iA, pA, iB, pB)) in enumerate(zip(self.closure.balls, self.ball_bodies)):
             Q, _ = kin.point(iB, pB)
             out[b.name] = Reaction(b.name, "ball", b.body_A, b.body_B, Q,
@@ -334,8 +331,9 @@ def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions
                         np.transpose(Jc, (0, 2, 1))], axis=2)
     describe = lambda n: f"t = {motion.t_s[n]:.4g} s (travel {motion.travel_m[n] * 1e3:+.3f} mm)"
     x, rcond = s.solve(A, tau, describe)
-    W_app, elements = s.applied_wrenches(kin, x, p_C, bushing_F)
-    reactions, chassis = s.reactions(kin, W_app, x)
+    F_C = x[:, :nw, None] * np.array([0.0, 0.0, 1.0])
+    W_app, elements = s.applied_wrenches(kin, x[:, nw:], F_C, p_C, bushing_F)
+    reactions, chassis = s.reactions(kin, W_app, x[:, nw:])
     nl = len(s.locks)
     return JointLoadsResult(model.spec.name, drive, np.asarray(motion.t_s, float),
                             np.asarray(motion.travel_m, float), reactions, chassis,

@@ -21,7 +21,7 @@ __all__ = ["load_suspension", "shipped_models", "resolve_model_path"]
 
 _TOP_KEYS = {"name", "template", "description", "source", "units", "axes", "side",
              "mobility", "hardpoints", "guided_body", "links", "force_elements",
-             "steering", "extends", "hardpoint_offsets"}
+             "steering", "extends", "hardpoint_offsets", "load_cases"}
 _SOURCE_KEYS = {"citation", "choices", "licence"}
 _UNIT_KEYS = {"length", "inertia"}
 _GUIDED_KEYS = {"name", "origin", "wheels", "mass_elements", "kingpin",
@@ -32,6 +32,7 @@ _LINK_KEYS = {"name", "type", "chassis", "guided", "mass", "com", "inertia", "st
               "top_mount"}
 _FORCE_KEYS = {"name", "type", "chassis", "body", "point", "link", "stiffness",
                "free_length", "damping"}
+_LOAD_CASE_KEYS = {"corner_mass", "lateral_g", "longitudinal_g", "support"}
 _INERTIA_KEYS = {"frame", "moments", "tensor", "reference_direction", "units"}
 _TEMPLATES = {"independent": 1, "rigid_axle": 2}
 _LINE = {"chassis", "body", "point"}
@@ -292,7 +293,38 @@ class _Parser:
             rack_direction=rack, description=str(raw.get("description", "")).strip(),
             citation=str(source.get("citation", "")).strip(),
             choices=str(source.get("choices", "")).strip(),
-            extra={"variant_of": raw.get("_variant_of")})
+            extra={"variant_of": raw.get("_variant_of"),
+                   "load_cases": self.load_cases(raw.get("load_cases"), forces)})
+
+    def load_cases(self, raw, forces):
+        """Static load-case data: corner mass [kg] per wheel, the lateral and
+        longitudinal levels [g], and the supports that carry the load (force
+        element names, or lines {name, chassis, guided} of points)."""
+        if raw is None:
+            return None
+        where = "load_cases"
+        self.check_keys(raw, _LOAD_CASE_KEYS, where)
+        out = {"corner_mass_kg": self.number(self.require(raw, "corner_mass", where),
+                                             f"{where}.corner_mass", positive=True),
+               "lateral_g": self.number(raw.get("lateral_g", 0.8), f"{where}.lateral_g"),
+               "longitudinal_g": self.number(raw.get("longitudinal_g", 0.8),
+                                             f"{where}.longitudinal_g"),
+               "support": []}
+        names = {f.name for f in forces if f.type in ("spring", "spring_damper")}
+        for i, item in enumerate(raw.get("support") or []):
+            w = f"{where}.support[{i}]"
+            if isinstance(item, str):
+                if item not in names:
+                    self.fail(w, f"'{item}' is not a spring of this file ({sorted(names)})")
+                out["support"].append({"name": item})
+                continue
+            self.check_keys(item, {"name", "chassis", "guided"}, w)
+            out["support"].append({"name": self.text(self.require(item, "name", w), f"{w}.name"),
+                                   "chassis": self.point_ref(self.require(item, "chassis", w),
+                                                             f"{w}.chassis"),
+                                   "guided": self.point_ref(self.require(item, "guided", w),
+                                                            f"{w}.guided")})
+        return out
 
     def guided_body(self, g):
         where = "guided_body"

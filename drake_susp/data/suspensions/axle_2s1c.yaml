@@ -70,3 +70,12 @@ links:
     guided: arm_axle
     mass: 5.0
     inertia: [0.02, 0.05, 0.07, 0.0, 0.0, 0.0]
+load_cases:
+  # Chosen (Alexandru gives no spring seats): each wheel carries 300 kg; two
+  # vertical coil springs sit on the axle tube at +-600 mm, 300 mm long.
+  corner_mass: 300.0          # kg per wheel
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support:
+    - {name: spring_left, chassis: [2596.0, 600.0, 411.0], guided: [2596.0, 600.0, 111.0]}
+    - {name: spring_right, chassis: [2596.0, -600.0, 411.0], guided: [2596.0, -600.0, 111.0]}

@@ -102,3 +102,9 @@ force_elements:
      point: shock_link, damping: 12000.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+load_cases:
+  # Chosen: a rear corner of a 1.4 t saloon (Chrono's generic vehicle class).
+  corner_mass: 350.0          # kg at the contact patch for 1 g
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support: [spring]

@@ -81,3 +81,10 @@ force_elements:
   - {name: top_mount_torque, type: torsional_spring, link: strut, stiffness: 90.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+load_cases:
+  # Static wheel load of a Peugeot 405 front corner (about 1.1 t kerb, 62 %
+  # on the front axle, plus two occupants): chosen, the paper gives none.
+  corner_mass: 370.0          # kg at the contact patch for 1 g
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support: [spring]           # the coil spring carries the load (preloaded to design)
