@@ -107,6 +107,7 @@ def ComputeLoadCases(model, cases=STANDARD_CASES, options=SolveOptions()):
     names = list(cases) if not isinstance(cases, dict) else list(cases.keys())
     mult = _case_forces(spec, lc, list(cases.values()) if isinstance(cases, dict) else names)
     s = LoadSolver(model, "contact_patch", options)
+    s.check_design()
     plant, ctx = s.plant, s.ctx
     q0, _ = model.Assemble(options)
     N, nv = len(names), s.nv

@@ -15,7 +15,7 @@ cross z.
 
 import numpy as np
 
-__all__ = ["is_macpherson", "fallah_columns", "FALLAH_JOINTS"]
+__all__ = ["is_macpherson", "fallah_columns", "fallah_aliases", "FALLAH_JOINTS"]
 
 #: Fallah's joint names, in his order.
 FALLAH_JOINTS = ("A0", "A", "B0", "B", "C0", "C", "J")
@@ -32,6 +32,18 @@ def is_macpherson(spec):
     """One RS arm, one SS rod and one SC strut."""
     t = _links(spec)
     return all(len(t.get(k, [])) == 1 for k in ("RS", "SS", "SC")) and len(spec.links) == 3
+
+
+def fallah_aliases(spec):
+    """Fallah's joint name -> the reaction that carries it (C and J both
+    come from the strut's sliding joint); empty if not a MacPherson."""
+    if not is_macpherson(spec):
+        return {}
+    t = _links(spec)
+    rs, ss, sc = t["RS"][0].name, t["SS"][0].name, t["SC"][0].name
+    return {"A0": f"{rs}_revolute", "A": f"{rs}_ball", "B0": f"{ss}_universal",
+            "B": f"{ss}_ball", "C0": f"{sc}_universal", "C": f"{sc}_prismatic",
+            "J": f"{sc}_prismatic"}
 
 
 def fallah_columns(result, spec):

@@ -30,8 +30,8 @@ from drake_susp.kinematics.metrics import contact_point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.loads import wrenches as wr
 
-__all__ = ["Reaction", "JointLoadsResult", "ComputeJointLoads", "RedundantConstraintError",
-           "DRIVES", "LoadSolver"]
+__all__ = ["Reaction", "JointLoadsResult", "ComputeJointLoads", "CheckConstraintSet", "reaction_columns",
+           "RedundantConstraintError", "DRIVES", "LoadSolver"]
 
 #: Where the driving force acts: vertically at the rigid-tyre contact patch
 #: (a point of the carrier) or at the wheel centre (a post).
@@ -191,10 +191,8 @@ class LoadSolver:
         """Solve A x = b for every sample (A (N, m, m)), refusing a
         reciprocal condition (2-norm) below ``singular_rcond``.  Returns (x, rcond)."""
         if A.shape[1] != A.shape[2]:
-            raise RedundantConstraintError(
-                f"{self.model.spec.name}: {A.shape[2]} unknowns (drives and constraint rows) "
-                f"for {A.shape[1]} velocities: the constraint set is "
-                f"{'redundant' if A.shape[2] > A.shape[1] else 'incomplete'}")
+            self.explain_singular(A[0], describe(0), 0.0, names or self.row_names(),
+                                  f"{A.shape[2]} unknowns for {A.shape[1]} velocities")
         sv = np.linalg.svd(A, compute_uv=False)
         rcond = sv[:, -1] / sv[:, 0]
         bad = np.flatnonzero(~(rcond >= self.options.singular_rcond))
@@ -208,17 +206,32 @@ class LoadSolver:
         names += self.closure.link_of_row
         return names
 
-    def explain_singular(self, A, where, rcond, names):
+    def explain_singular(self, A, where, rcond, names, detail=None):
+        """Raise RedundantConstraintError naming the unknowns (drives,
+        constraints) of the self-balanced combination A x = 0."""
         U, s, Vt = np.linalg.svd(A)
         x = Vt[-1]
         weights = {}
         for i, name in enumerate(names):
             weights[name] = weights.get(name, 0.0) + x[i] ** 2
         top = [k for k, v in sorted(weights.items(), key=lambda kv: -kv[1]) if v > 1e-6][:3]
+        why = detail or f"reciprocal condition {rcond:.1e}"
         raise RedundantConstraintError(
-            f"{self.model.spec.name}: the constraint set is redundant or singular at {where} "
-            f"(reciprocal condition {rcond:.1e}): {', '.join(repr(t) for t in top)} "
-            f"can carry a self-balanced load, so the joint loads are not unique")
+            f"{self.model.spec.source_file}: the constraint set is redundant or singular at "
+            f"{where} ({why}): {', '.join(repr(t) for t in top)} can carry a self-balanced "
+            f"load, so the joint loads are not unique")
+
+    def check_design(self):
+        """Refuse a redundant or singular constraint set at the assembled
+        design pose (before any kinematics is run)."""
+        q0, _ = self.model.Assemble(self.options)
+        zeros = np.zeros((1, self.nv))
+        kin, J = wr.SampleKinematics.gather(self.plant, self.ctx, self.bodies, q0[None], zeros,
+                                            zeros)
+        p_C = self.drive_points(kin)
+        A = np.concatenate([self.drive_matrix(J[:, self.ig], kin.p[:, self.ig], p_C),
+                            np.transpose(self.constraint_jacobian(kin, J), (0, 2, 1))], axis=2)
+        self.solve(A, zeros, lambda n: "the design pose")
 
     # -- after the loop ---------------------------------------------------
     def applied_wrenches(self, kin, lam, F_C, p_C, bushing_F, line_tensions=None):
@@ -299,6 +312,14 @@ class LoadSolver:
         return out, chassis
 
 
+def CheckConstraintSet(model, drive="contact_patch", options=SolveOptions()):
+    """Raise :class:`RedundantConstraintError` if the constraint set of
+    ``model`` with its drives is redundant or singular at the design pose
+    (run it before the kinematics: the kinematic solver needs a square
+    closure)."""
+    LoadSolver(model, drive, options).check_design()
+
+
 def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions()):
     """Inverse dynamics along ``motion`` (a
     :class:`~drake_susp.kinematics.motion.MotionResult` of ``model``):
@@ -353,3 +374,32 @@ def _store_bushing(plant, ctx, e, F, n):
         F[key][n, 3:] = Fs.rotational()          # about p; shifted to O after the loop
         F["p" + key][n] = p
     F["torque"][n] = FC.rotational()
+
+
+def reaction_columns(result, names=None):
+    """Time-history columns of ``result`` (name -> (N,) array, units in the
+    names): ``t_s``, ``travel_mm``, ``F_R_<side>_N`` (upward road force),
+    for every reaction ``<joint>_F{x,y,z}_W_N``, ``<joint>_M{x,y,z}_W_Nm``
+    (world) and ``..._J_N``/``..._J_Nm`` (joint frame Jc), the steering
+    rack force, the spring-damper tensions and bushing torques.
+    ``names`` restricts the reactions (unknown names raise UsageError)."""
+    cols = {"t_s": result.t_s, "travel_mm": result.travel_m * 1e3}
+    for i, side in enumerate(result.wheel_sides):
+        cols[f"F_R_{side}_N"] = result.drive_force_N[:, i]
+    for name in names if names is not None else result.reactions:
+        r = result.reaction(name)
+        for frame, F, M in (("W", r.F_W, r.M_W), ("J", r.F_J, r.M_J)):
+            for i, ax in enumerate("xyz"):
+                cols[f"{name}_F{ax}_{frame}_N"] = F[:, i]
+            for i, ax in enumerate("xyz"):
+                cols[f"{name}_M{ax}_{frame}_Nm"] = M[:, i]
+    for k in range(result.lock_force_N.shape[1]):
+        cols[f"steering_rack_force_N" if k == 0 else f"lock_{k}_force_N"] = \
+            result.lock_force_N[:, k]
+    for el, d in result.elements.items():
+        if "tension_N" in d:
+            cols[f"{el}_tension_N"] = d["tension_N"]
+        else:
+            for i, ax in enumerate("xyz"):
+                cols[f"{el}_T{ax}_Nm"] = d["torque_Nm"][:, i]
+    return cols
