@@ -116,6 +116,7 @@ class JointLoadsResult:
     kinematics: object = field(default=None, repr=False)
     table: object = field(default=None, repr=False)
     wheel_sides: tuple = ()
+    system: tuple = field(default=None, repr=False)
 
     def reaction(self, name):
         if name not in self.reactions:
@@ -189,17 +190,27 @@ class LoadSolver:
 
     def solve(self, A, b, describe, names=None):
         """Solve A x = b for every sample (A (N, m, m)), refusing a
-        reciprocal condition (2-norm) below ``singular_rcond``.  Returns (x, rcond)."""
+        reciprocal condition (1-norm, exact: from the inverse) below
+        ``singular_rcond``.  Returns (x, rcond)."""
         if A.shape[1] != A.shape[2]:
             self.explain_singular(A[0], describe(0), 0.0, names or self.row_names(),
                                   f"{A.shape[2]} unknowns for {A.shape[1]} velocities")
-        sv = np.linalg.svd(A, compute_uv=False)
-        rcond = sv[:, -1] / sv[:, 0]
+        try:
+            Ainv = np.linalg.inv(A)
+        except np.linalg.LinAlgError:                  # exactly singular somewhere
+            Ainv = None
+        if Ainv is not None:
+            # exact 1-norm reciprocal condition 1 / (|A|_1 |A^-1|_1)
+            rcond = 1.0 / (np.abs(A).sum(axis=1).max(axis=1)
+                           * np.abs(Ainv).sum(axis=1).max(axis=1))
+        else:
+            sv = np.linalg.svd(A, compute_uv=False)
+            rcond = sv[:, -1] / sv[:, 0]
         bad = np.flatnonzero(~(rcond >= self.options.singular_rcond))
         if bad.size:
             self.explain_singular(A[bad[0]], describe(bad[0]), rcond[bad[0]],
                                   names or self.row_names())
-        return np.linalg.solve(A, b[..., None])[..., 0], rcond
+        return np.einsum("nij,nj->ni", Ainv, b), rcond
 
     def row_names(self):
         names = [f"drive_{w.side}" for w in self.wheels]
@@ -320,12 +331,15 @@ def CheckConstraintSet(model, drive="contact_patch", options=SolveOptions()):
     LoadSolver(model, drive, options).check_design()
 
 
-def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions()):
+def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions(),
+                      keep_system=False):
     """Inverse dynamics along ``motion`` (a
     :class:`~drake_susp.kinematics.motion.MotionResult` of ``model``):
     returns a :class:`JointLoadsResult`.  ``drive``: 'contact_patch'
     (vertical road force at the rigid-tyre contact point, the default) or
-    'wheel_center' (a post under the wheel centre)."""
+    'wheel_center' (a post under the wheel centre).  ``keep_system``: keep
+    the per-sample linear systems as ``result.system`` = (A (N, nv, nv),
+    b (N, nv)) with A [B, J_c^T] and b Drake's inverse dynamics."""
     s = LoadSolver(model, drive, options)
     plant, ctx, closure = s.plant, s.ctx, s.closure
     q, v, vdot = motion.q, motion.v, motion.vdot
@@ -356,10 +370,12 @@ def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions
     W_app, elements = s.applied_wrenches(kin, x[:, nw:], F_C, p_C, bushing_F)
     reactions, chassis = s.reactions(kin, W_app, x[:, nw:])
     nl = len(s.locks)
-    return JointLoadsResult(model.spec.name, drive, np.asarray(motion.t_s, float),
-                            np.asarray(motion.travel_m, float), reactions, chassis,
-                            x[:, :nw], p_C, x[:, nw + s.nc - nl:], x[:, nw:], elements, rcond,
-                            kin, s.table, tuple(w.side for w in s.wheels))
+    out = JointLoadsResult(model.spec.name, drive, np.asarray(motion.t_s, float),
+                           np.asarray(motion.travel_m, float), reactions, chassis,
+                           x[:, :nw], p_C, x[:, nw + s.nc - nl:], x[:, nw:], elements, rcond,
+                           kin, s.table, tuple(w.side for w in s.wheels))
+    out.system = (A, tau) if keep_system else None
+    return out
 
 
 def _store_bushing(plant, ctx, e, F, n):

@@ -98,7 +98,10 @@ class SampleKinematics:
         ``on_sample(n)`` is called with each state set (positions and
         velocities) for extra per-sample work."""
         world = plant.world_frame()
-        frames = [b.body_frame() for b in bodies[1:]]
+        # the world and the welded ground body stand still: skip them
+        first = 2 if bodies[1].name() == "ground" else 1
+        moving = bodies[first:]
+        frames = [b.body_frame() for b in moving]
         X, J, A = [], [], []
         nv = plant.num_velocities()
         zero = np.zeros(3)
@@ -106,7 +109,7 @@ class SampleKinematics:
             plant.SetPositions(ctx, qs[n])
             plant.SetVelocities(ctx, vs[n])
             A_list = plant.CalcSpatialAccelerationsFromVdot(ctx, vdots[n])
-            for i, (b, f) in enumerate(zip(bodies[1:], frames), start=1):
+            for i, (b, f) in enumerate(zip(moving, frames), start=first):
                 X.append(plant.EvalBodyPoseInWorld(ctx, b).GetAsMatrix4())
                 J.append(plant.CalcJacobianSpatialVelocity(ctx, _KV, f, zero, world, world))
                 A.append(A_list[i].get_coeffs())
@@ -114,12 +117,12 @@ class SampleKinematics:
                 on_sample(n)
         N, nb = len(qs), len(bodies)
         Xa = np.zeros((N, nb, 4, 4))
-        Xa[:, 0] = np.eye(4)
-        Xa[:, 1:] = np.array(X).reshape(N, nb - 1, 4, 4)
+        Xa[:, :first] = np.eye(4)
+        Xa[:, first:] = np.array(X).reshape(N, nb - first, 4, 4)
         Ja = np.zeros((N, nb, 6, nv))
-        Ja[:, 1:] = np.array(J).reshape(N, nb - 1, 6, nv)
+        Ja[:, first:] = np.array(J).reshape(N, nb - first, 6, nv)
         Aa = np.zeros((N, nb, 6))
-        Aa[:, 1:] = np.array(A).reshape(N, nb - 1, 6)
+        Aa[:, first:] = np.array(A).reshape(N, nb - first, 6)
         V = np.einsum("nbij,nj->nbi", Ja, np.asarray(vs, float))
         kin = cls(Xa[..., :3, :3], Xa[..., :3, 3].copy(), V[..., :3], V[..., 3:],
                   Aa[..., :3], Aa[..., 3:])

@@ -228,3 +228,23 @@ def test_fallah_cylinder_split_reproduces_the_strut_wrench():
     assert np.allclose(FC + FJ, pr.F_W, atol=1e-6)
     assert np.allclose(cols["F_R_N"], res.drive_force_N[:, 0])
     assert set(k.split("_")[0] for k in cols) >= {"A0", "A", "B0", "B", "C0", "C", "J"}
+
+
+def test_singular_square_system_is_refused_with_names():
+    """Two unknowns that act alike (here: a ball's x row duplicated into
+    its y row) make [B, J_c^T] singular: refused, never least squares."""
+    from drake_susp.loads.inverse_dynamics import LoadSolver, RedundantConstraintError
+    from drake_susp.loads import wrenches as wr
+    model = MakeSuspensionModel("macpherson_405")
+    s = LoadSolver(model)
+    q0, _ = model.Assemble()
+    zeros = np.zeros((1, s.nv))
+    kin, J = wr.SampleKinematics.gather(model.plant, model.context, s.bodies, q0[None], zeros,
+                                        zeros)
+    A = np.concatenate([s.drive_matrix(J[:, s.ig], kin.p[:, s.ig], s.drive_points(kin)),
+                        np.transpose(s.constraint_jacobian(kin, J), (0, 2, 1))], axis=2)
+    x, rcond = s.solve(A, zeros, lambda n: "design")
+    assert rcond[0] > 1e-3
+    A[:, :, 5] = A[:, :, 4]                     # tierod ball: y row acts like its x row
+    with pytest.raises(RedundantConstraintError, match="tierod"):
+        s.solve(A, zeros, lambda n: "design")
