@@ -9,8 +9,6 @@ MET" or "TARGETS MISSED: ...".
 """
 
 import argparse
-import os
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -19,6 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from benchmarks.kinematics import _load, _time                                 # noqa: E402
 from drake_susp.kinematics.motion import RunMotionAnalysis, sinusoidal_travel  # noqa: E402
 from drake_susp.loads import ComputeJointLoads                                  # noqa: E402
 from drake_susp.suspension.model import MakeSuspensionModel                    # noqa: E402
@@ -26,16 +25,6 @@ from drake_susp.suspension.model import MakeSuspensionModel                    #
 #: ms per sample of ComputeJointLoads on a 1001-sample motion.
 TARGET_MS = 0.2
 MODELS = ("macpherson_405", "five_link")
-
-
-def _time(fn, repeats):
-    out = fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return min(times), statistics.median(times), out
 
 
 def _lstsq(A, b):
@@ -48,10 +37,6 @@ def _ours(A, b):
     rcond = 1.0 / (np.abs(A).sum(axis=1).max(axis=1) * np.abs(Ainv).sum(axis=1).max(axis=1))
     assert np.all(rcond > 1e-10)
     return np.einsum("nij,nj->ni", Ainv, b)
-
-
-def _load():
-    return "load average %.2f %.2f %.2f (%d cores)" % (os.getloadavg() + (os.cpu_count(),))
 
 
 def main(argv=None):
