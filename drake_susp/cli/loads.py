@@ -65,7 +65,7 @@ def parse_motion(text):
 
 def run(args):
     from drake_susp.suspension.model import MakeSuspensionModel
-    from drake_susp.loads import CheckConstraintSet
+    from drake_susp.loads.inverse_dynamics import LoadSolver
 
     if (args.motion is None) == (args.case is None):
         raise UsageError("give exactly one of --motion (time history) or --case (load case)")
@@ -76,7 +76,9 @@ def run(args):
         raise UsageError("--case writes a table: use --json (--csv and --plot go with --motion)")
     motion = parse_motion(args.motion) if args.motion else None
     model = MakeSuspensionModel(args.model)
-    CheckConstraintSet(model, args.drive)
+    solver = LoadSolver(model, args.drive)
+    args.selected = _selected(args, model, solver.reaction_names())   # before any long run
+    solver.check_design()
     if motion is not None:
         return _run_motion(args, model, motion)
     return _run_case(args, model)
@@ -111,7 +113,7 @@ def _run_motion(args, model, m):
     with staged_outputs(args.csv, args.plot, args.json) as tmp:
         motion = RunMotionAnalysis(model, t, *z, mode=args.mode)
         res = ComputeJointLoads(model, motion, drive=args.drive)
-        names, aliases = _selected(args, model, res.reactions)
+        names, aliases = args.selected
         cols = reaction_columns(res, names)
         fallah = fallah_columns(res, model.spec)
         if fallah:
@@ -158,7 +160,7 @@ def _run_case(args, model):
                          "or all")
     with staged_outputs(args.json) as tmp:
         res = ComputeLoadCases(model, cases)
-        names, _ = _selected(args, model, res.loads.reactions)
+        names, _ = args.selected
         table = res.table()
         if names is not None:
             for c in table["cases"].values():

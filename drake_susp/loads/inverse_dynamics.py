@@ -288,6 +288,17 @@ class LoadSolver:
         name = e.frameA().name()
         return name[:-2] if name.endswith("_F") else name
 
+    def _carrying(self):
+        """Tree joints that carry load: not floating, not the ground weld
+        (whose load is the chassis wrench)."""
+        ig = self.table.index("ground")
+        return [(k, j) for k, j in enumerate(self.table.joints)
+                if j["kind"] not in ("rpy_floating", "quaternion_floating") and j["child"] != ig]
+
+    def reaction_names(self):
+        """Names of the reactions :meth:`reactions` returns, in order."""
+        return [j["name"] for _, j in self._carrying()] + [b.name for b in self.closure.balls]
+
     def reactions(self, kin, W_app, lam):
         """Reaction objects of every load-carrying joint and ball, plus
         the chassis wrench."""
@@ -296,18 +307,13 @@ class LoadSolver:
         Wj = wr.joint_wrenches(t, net)
         out = {}
         N = kin.p.shape[0]
-        chassis = None
-        for k, j in enumerate(t.joints):
-            if j["kind"] == "rpy_floating" or j["kind"] == "quaternion_floating":
-                continue
+        for k, j in self._carrying():
             R_WC = kin.R[:, j["child"]]
             R_WJ = np.einsum("nij,jk->nik", R_WC, j["X_CJc"][:3, :3])
             p = kin.p[:, j["child"]] + np.einsum("nij,j->ni", R_WC, j["X_CJc"][:3, 3])
-            r = Reaction(j["name"], j["kind"], t.names[j["parent"]], t.names[j["child"]], p,
-                         Wj[:, k, :3], wr.shift_moment(Wj[:, k], p), R_WJ)
-            if j["name"] == "ground_weld":
-                continue
-            out[j["name"]] = r
+            out[j["name"]] = Reaction(j["name"], j["kind"], t.names[j["parent"]],
+                                      t.names[j["child"]], p, Wj[:, k, :3],
+                                      wr.shift_moment(Wj[:, k], p), R_WJ)
         # the suspension on the chassis: minus what the ground body needs from the world,
         # less the ground body's own weight
         ig = t.index("ground")

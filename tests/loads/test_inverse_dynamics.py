@@ -248,3 +248,10 @@ def test_singular_square_system_is_refused_with_names():
     A[:, :, 5] = A[:, :, 4]                     # tierod ball: y row acts like its x row
     with pytest.raises(RedundantConstraintError, match="tierod"):
         s.solve(A, zeros, lambda n: "design")
+
+
+def test_reaction_names_known_before_the_run(loaded):
+    from drake_susp.loads.inverse_dynamics import LoadSolver
+    model, motion, res = loaded
+    assert LoadSolver(model).reaction_names() == list(res.reactions)
+    assert not any("floating" in n or n == "ground_weld" for n in res.reactions)
