@@ -75,6 +75,15 @@ class Reaction:
     def M_J(self):
         return np.einsum("nji,nj->ni", self.R_WJ, self.M_W)
 
+    def wrench_on(self, body, frame="W"):
+        """(F, M) (N, 3) each on ``body`` (the inboard or the outboard one)
+        about ``p_W``, in the world (``frame='W'``) or joint frame ('J')."""
+        if body not in (self.inboard, self.outboard):
+            raise UsageError(f"{self.name} joins {self.inboard} and {self.outboard}, not {body}")
+        sign = 1.0 if body == self.outboard else -1.0
+        F, M = (self.F_W, self.M_W) if frame == "W" else (self.F_J, self.M_J)
+        return sign * F, sign * M
+
     @property
     def wrench_O(self):
         """(N, 6) [F, M about the world origin] on the outboard body."""

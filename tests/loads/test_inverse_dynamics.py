@@ -255,3 +255,12 @@ def test_reaction_names_known_before_the_run(loaded):
     model, motion, res = loaded
     assert LoadSolver(model).reaction_names() == list(res.reactions)
     assert not any("floating" in n or n == "ground_weld" for n in res.reactions)
+
+
+def test_both_bodies_get_opposite_wrenches(loaded):
+    model, motion, res = loaded
+    r = next(iter(res.reactions.values()))
+    Fo, Mo = r.wrench_on(r.outboard, "J")
+    Fi, Mi = r.wrench_on(r.inboard, "J")
+    assert np.allclose(Fo, -Fi) and np.allclose(Mo, -Mi)
+    assert np.allclose(np.einsum("nij,nj->ni", r.R_WJ, Fo), r.F_W)
