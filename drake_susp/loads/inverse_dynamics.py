@@ -69,11 +69,11 @@ class Reaction:
 
     @property
     def F_J(self):
-        return np.einsum("nji,nj->ni", self.R_WJ, self.F_W)
+        return (np.swapaxes(self.R_WJ, -1, -2) @ self.F_W[..., None])[..., 0]
 
     @property
     def M_J(self):
-        return np.einsum("nji,nj->ni", self.R_WJ, self.M_W)
+        return (np.swapaxes(self.R_WJ, -1, -2) @ self.M_W[..., None])[..., 0]
 
     def wrench_on(self, body, frame="W"):
         """(F, M) (N, 3) each on ``body`` (the inboard or the outboard one)
@@ -170,11 +170,11 @@ class LoadSolver:
         R, p = kin.R[:, self.ig], kin.p[:, self.ig]
         out = []
         for w in self.wheels:
-            W = p + np.einsum("nij,j->ni", R, cp[w.center_point])
+            W = p + R @ cp[w.center_point]
             if self.drive == "wheel_center":
                 out.append(W)
             else:
-                a = np.einsum("nij,j->ni", R, w.spin_axis)
+                a = R @ w.spin_axis
                 out.append(contact_point(W, a, W[:, 2] - w.loaded_radius))
         return np.stack(out, axis=1)
 
@@ -189,10 +189,12 @@ class LoadSolver:
     def constraint_jacobian(self, kin, J):
         """J_c (N, nc, nv) in closure-row order: P minus Q of every ball
         (P on body_A), then one unit row per locked joint."""
-        N = kin.p.shape[0]
+        N, nb = kin.p.shape[0], len(self.ball_bodies)
         Jc = np.zeros((N, self.nc, self.nv))
-        for k, (iA, pA, iB, pB) in enumerate(self.ball_bodies):
-            Jc[:, 3 * k:3 * k + 3] = kin.point_jacobian(J, iA, pA) - kin.point_jacobian(J, iB, pB)
+        if nb:
+            iA, pA, iB, pB = zip(*self.ball_bodies)
+            JP = kin.points_jacobian(J, iA + iB, pA + pB)
+            Jc[:, :3 * nb] = (JP[:, :nb] - JP[:, nb:]).reshape(N, 3 * nb, self.nv)
         for k, j in enumerate(self.locks):
             Jc[:, 3 * len(self.ball_bodies) + k, j["v"][0]] = 1.0
         return Jc
@@ -219,7 +221,7 @@ class LoadSolver:
         if bad.size:
             self.explain_singular(A[bad[0]], describe(bad[0]), rcond[bad[0]],
                                   names or self.row_names())
-        return np.einsum("nij,nj->ni", Ainv, b), rcond
+        return (Ainv @ b[..., None])[..., 0], rcond
 
     def row_names(self):
         names = [f"drive_{w.side}" for w in self.wheels]
@@ -318,8 +320,8 @@ class LoadSolver:
         N = kin.p.shape[0]
         for k, j in self._carrying():
             R_WC = kin.R[:, j["child"]]
-            R_WJ = np.einsum("nij,jk->nik", R_WC, j["X_CJc"][:3, :3])
-            p = kin.p[:, j["child"]] + np.einsum("nij,j->ni", R_WC, j["X_CJc"][:3, 3])
+            R_WJ = R_WC @ j["X_CJc"][:3, :3]
+            p = kin.p[:, j["child"]] + R_WC @ j["X_CJc"][:3, 3]
             out[j["name"]] = Reaction(j["name"], j["kind"], t.names[j["parent"]],
                                       t.names[j["child"]], p, Wj[:, k, :3],
                                       wr.shift_moment(Wj[:, k], p), R_WJ)

@@ -123,7 +123,7 @@ class SampleKinematics:
         Ja[:, first:] = np.array(J).reshape(N, nb - first, 6, nv)
         Aa = np.zeros((N, nb, 6))
         Aa[:, first:] = np.array(A).reshape(N, nb - first, 6)
-        V = np.einsum("nbij,nj->nbi", Ja, np.asarray(vs, float))
+        V = (Ja @ np.asarray(vs, float)[:, None, :, None])[..., 0]
         kin = cls(Xa[..., :3, :3], Xa[..., :3, 3].copy(), V[..., :3], V[..., 3:],
                   Aa[..., :3], Aa[..., 3:])
         return kin, Ja
@@ -131,14 +131,24 @@ class SampleKinematics:
     def point_jacobian(self, J, body, p_B):
         """Translational Jacobian (N, 3, nv) of the body-fixed point p_B,
         from the spatial Jacobians J (N, nb, 6, nv)."""
-        r = np.einsum("nij,j->ni", self.R[:, body], p_B)
-        Jw, Jv = J[:, body, :3], J[:, body, 3:]
-        # v_P = v_o + w x r = v_o - r x w
-        return Jv - np.cross(r[:, :, None], Jw, axisa=1, axisb=1, axisc=1)
+        return self.points_jacobian(J, [body], [p_B])[:, 0]
+
+    def points_jacobian(self, J, bodies, p_Bs):
+        """Translational Jacobians (N, K, 3, nv) of K body-fixed points
+        (``bodies`` indices, ``p_Bs`` (K, 3) in their body frames)."""
+        idx = np.asarray(bodies, int)
+        r = self.R[:, idx] @ np.asarray(p_Bs, float)[None, :, :, None]       # (N, K, 3, 1)
+        Jk = J[:, idx]
+        Jw, out = Jk[:, :, :3], Jk[:, :, 3:].copy()
+        # v_P = v_o + w x r = v_o - r x w (components written out: np.cross is slow here)
+        out[:, :, 0] -= r[:, :, 1] * Jw[:, :, 2] - r[:, :, 2] * Jw[:, :, 1]
+        out[:, :, 1] -= r[:, :, 2] * Jw[:, :, 0] - r[:, :, 0] * Jw[:, :, 2]
+        out[:, :, 2] -= r[:, :, 0] * Jw[:, :, 1] - r[:, :, 1] * Jw[:, :, 0]
+        return out
 
     def point(self, body, p_B):
         """World position, velocity (N, 3) of the body-fixed point ``p_B``."""
-        r = np.einsum("nij,j->ni", self.R[:, body], p_B)
+        r = self.R[:, body] @ np.asarray(p_B, float)
         return self.p[:, body] + r, self.v[:, body] + np.cross(self.w[:, body], r)
 
 
@@ -160,12 +170,12 @@ def inertial_wrenches(table, kin):
     """Rate of change of each body's momentum, (N, nb, 6) about O:
     [m a_cm, p_cm x m a_cm + I alpha + w x I w].  The world body's is zero."""
     R = kin.R
-    c = np.einsum("nbij,bj->nbi", R, table.com_B)
+    c = (R @ table.com_B[None, :, :, None])[..., 0]
     a_cm = kin.a + np.cross(kin.alpha, c) + np.cross(kin.w, np.cross(kin.w, c))
-    I_W = np.einsum("nbij,bjk,nblk->nbil", R, table.I_B, R)
+    I_W = R @ table.I_B[None] @ np.swapaxes(R, -1, -2)
     F = table.mass[None, :, None] * a_cm
-    Iw = np.einsum("nbij,nbj->nbi", I_W, kin.w)
-    H = np.einsum("nbij,nbj->nbi", I_W, kin.alpha) + np.cross(kin.w, Iw)
+    Iw = (I_W @ kin.w[..., None])[..., 0]
+    H = (I_W @ kin.alpha[..., None])[..., 0] + np.cross(kin.w, Iw)
     out = np.concatenate([F, np.cross(kin.p + c, F) + H], axis=-1)
     out[:, 0] = 0.0
     return out
@@ -173,7 +183,7 @@ def inertial_wrenches(table, kin):
 
 def gravity_wrenches(table, kin):
     """Weight of each body, (N, nb, 6) about O (the world body's is zero)."""
-    c = kin.p + np.einsum("nbij,bj->nbi", kin.R, table.com_B)
+    c = kin.p + (kin.R @ table.com_B[None, :, :, None])[..., 0]
     F = np.broadcast_to(table.mass[None, :, None] * table.gravity, c.shape)
     out = point_wrench(F, c)
     out[:, 0] = 0.0
