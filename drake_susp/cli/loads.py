@@ -130,7 +130,11 @@ def _run_motion(args, model, m):
             labels = {}
             for a, n in aliases.items():
                 labels[n] = f"{labels[n].split(' (')[0]}/{a} ({n})" if n in labels else f"{a} ({n})"
-            plot_reactions(res, tmp[args.plot], names, labels,
+            extra = {f"{j} (cylinder, {where})": np.linalg.norm(
+                [fallah[f"{j}_F{a}_N"] for a in "xyz"], axis=0)
+                for j, where in (("C", "lower"), ("J", "upper"))
+                if fallah and (names is None or aliases[j] in names)}
+            plot_reactions(res, tmp[args.plot], names, labels, extra=extra,
                            title=f"{model.spec.name}: z = {m['amplitude_mm']:g} mm sin("
                                  f"{m['omega']:g} t), reactions on the outboard body")
         if args.json:

@@ -17,9 +17,11 @@ from drake_susp.core.io import atomic_output
 __all__ = ["plot_reactions"]
 
 
-def plot_reactions(result, path, names=None, labels=None, title=None):
+def plot_reactions(result, path, names=None, labels=None, title=None, extra=None):
     """Write the reactions figure of ``result`` to ``path``.  ``names``:
-    reactions to draw (default all); ``labels``: name -> legend text."""
+    reactions to draw (default all); ``labels``: name -> legend text;
+    ``extra``: legend -> (N,) force magnitudes [N] drawn dashed with the
+    reaction forces (e.g. Fallah's C and J)."""
     names = list(result.reactions) if names is None else list(names)
     labels = labels or {}
     t = result.t_s
@@ -33,6 +35,8 @@ def plot_reactions(result, path, names=None, labels=None, title=None):
         M = np.linalg.norm(r.M_W, axis=1)
         if M.max() > 1e-3 * max(np.linalg.norm(r.F_W, axis=1).max(), 1e-12) * 0.1:
             axM.plot(t, M, label=label)
+    for label, series in (extra or {}).items():
+        axF.plot(t, series, "--", label=label)
     for i, side in enumerate(result.wheel_sides):
         axR.plot(t, result.drive_force_N[:, i], label=f"road force F_R ({side})")
     for el, d in result.elements.items():
