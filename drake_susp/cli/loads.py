@@ -10,6 +10,8 @@ from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
 __all__ = ["add_parser", "run", "parse_motion"]
 
 _MOTION_KEYS = {"amplitude_mm": 80.0, "omega": 5.0, "duration_s": None, "samples": 1001}
+#: Largest sample count (the batched solver holds a few kB per sample).
+MAX_SAMPLES = 20001
 
 
 def add_parser(sub):
@@ -55,10 +57,10 @@ def parse_motion(text):
         raise UsageError(f"--motion '{text}': omega must be positive")
     if out["duration_s"] is None:
         out["duration_s"] = 2 * np.pi / out["omega"]
-    if out["duration_s"] <= 0 or not 5 <= out["samples"] <= 1_000_001 \
+    if out["duration_s"] <= 0 or not 5 <= out["samples"] <= MAX_SAMPLES \
             or out["samples"] != int(out["samples"]):
         raise UsageError(f"--motion '{text}': duration_s must be positive and samples a whole "
-                         "number from 5 to 1000001")
+                         f"number from 5 to {MAX_SAMPLES}")
     out["samples"] = int(out["samples"])
     return out
 

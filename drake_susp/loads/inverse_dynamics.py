@@ -356,7 +356,9 @@ def ComputeJointLoads(model, motion, drive="contact_patch", options=SolveOptions
     (vertical road force at the rigid-tyre contact point, the default) or
     'wheel_center' (a post under the wheel centre).  ``keep_system``: keep
     the per-sample linear systems as ``result.system`` = (A (N, nv, nv),
-    b (N, nv)) with A [B, J_c^T] and b Drake's inverse dynamics."""
+    b (N, nv)) with A [B, J_c^T] and b Drake's inverse dynamics.  All N
+    samples are processed as one batch (about 8 kB per sample for the
+    five-link): split very long histories."""
     s = LoadSolver(model, drive, options)
     plant, ctx, closure = s.plant, s.ctx, s.closure
     q, v, vdot = motion.q, motion.v, motion.vdot

@@ -88,6 +88,7 @@ def test_redundant_constraint_set(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("motion", ["square:amplitude_mm=3", "sine:amp=3",
-                                    "sine:omega=-1", "sine:samples=2.5"])
+                                    "sine:omega=-1", "sine:samples=2.5",
+                                    "sine:samples=1000001"])
 def test_bad_motion_spec(capsys, tmp_path, motion):
     _bad(["loads", "five_link", "--motion", motion], capsys, tmp_path)
