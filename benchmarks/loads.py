@@ -54,7 +54,7 @@ def main(argv=None):
     missed, rows = [], []
     for name in MODELS:
         model = MakeSuspensionModel(name)
-        kin_best, _, motion = _time(lambda: RunMotionAnalysis(model, t, *z), 1)
+        kin_best, _, motion = _time(lambda: RunMotionAnalysis(model, t, *z, points=False), 2)
         best, med, res = _time(lambda: ComputeJointLoads(model, motion, keep_system=True), reps)
         A, b = res.system
         ls_best, ls_med, x_ls = _time(lambda: _lstsq(A, b), reps)
@@ -68,14 +68,14 @@ def main(argv=None):
                      (best - our_best + ls_best) / n * 1e3, agree, kin_best / n * 1e3, ok))
     hdr = (f"{'model':<16}{'loads best':>11}{'median':>9}{'solve':>9}{'lstsq':>9}"
            f"{'loads w/ lstsq':>16}{'lstsq/solve':>12}{'agree':>10}{'kinematics':>12}"
-           f"{'target':>8}{'':>6}")
+           f"{'total':>8}{'target':>8}{'':>6}")
     print()
     print(f"{'':<16}{'ms per sample':^60}")
     print(hdr)
     print("-" * len(hdr))
     for name, ms, med, solve, ls, with_ls, agree, kin, ok in rows:
         print(f"{name:<16}{ms:>11.4f}{med:>9.4f}{solve:>9.4f}{ls:>9.4f}{with_ls:>16.4f}"
-              f"{ls / solve:>11.1f}x{agree:>10.1e}{kin:>12.4f}{TARGET_MS:>8.2f}"
+              f"{ls / solve:>11.1f}x{agree:>10.1e}{kin:>12.4f}{ms + kin:>8.4f}{TARGET_MS:>8.2f}"
               f"{'PASS' if ok else 'FAIL':>6}")
     print()
     print("loads: ComputeJointLoads given the motion (Drake inverse dynamics, constraint "
@@ -83,7 +83,8 @@ def main(argv=None):
           "linear-solve stage (batched inverse with the exact 1-norm condition check); lstsq: numpy.linalg.lstsq per "
           "sample on the same systems; loads w/ lstsq: the whole computation with lstsq in "
           "place of the solve stage; agree: max |x_lstsq - x| / max |x|; kinematics: "
-          "RunMotionAnalysis, for information.")
+          "RunMotionAnalysis(..., points=False), the loop-closed q, v, vdot (not part of the "
+          "target); total: kinematics + loads, for information.")
     print(f"end: {_load()}")
     print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
     return 0

@@ -113,7 +113,7 @@ def _run_motion(args, model, m):
     t = np.linspace(0.0, m["duration_s"], m["samples"])
     z = sinusoidal_travel(t, m["amplitude_mm"] * 1e-3, m["omega"])
     with staged_outputs(args.csv, args.plot, args.json) as tmp:
-        motion = RunMotionAnalysis(model, t, *z, mode=args.mode)
+        motion = RunMotionAnalysis(model, t, *z, mode=args.mode, points=False)
         res = ComputeJointLoads(model, motion, drive=args.drive)
         names, aliases = args.selected
         cols = reaction_columns(res, names)

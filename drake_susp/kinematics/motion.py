@@ -62,11 +62,14 @@ def sinusoidal_travel(t, amplitude, omega):
             -amplitude * omega ** 2 * np.sin(omega * t))
 
 
-def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOptions()):
+def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOptions(),
+                      points=True):
     """Velocity and acceleration analysis of ``model`` (SuspensionModel)
     along the travel history z(t) [m] with rates zd [m/s] and zdd [m/s^2].
     For a rigid axle ``mode`` sets how the two wheels follow z (parallel,
-    opposite, single).  Returns a :class:`MotionResult`."""
+    opposite, single).  With ``points=False`` only the plant states q, v,
+    vdot are computed (no named points, no angular rates: ``point_names``
+    is empty and those arrays are empty).  Returns a :class:`MotionResult`."""
     if mode not in ("parallel", "opposite", "single"):
         raise ValueError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
                          "parallel, opposite, single")
@@ -76,14 +79,15 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     tp = MakeTravelProblem(model, mode, options)
     closure, drivers, gains = tp.closure, tp.drivers, tp.gains
     kin = closure.kin
-    kin.points(model.guided, oriented=True)
     labels = []
-    for body, pts in model.body_points.items():
-        if body == "ground":
-            continue
-        for name, p_B in pts.items():
-            kin.points(body).add(name, p_B)
-            labels.append((body, name))
+    if points:
+        kin.points(model.guided, oriented=True)
+        for body, pts in model.body_points.items():
+            if body == "ground":
+                continue
+            for name, p_B in pts.items():
+                kin.points(body).add(name, p_B)
+                labels.append((body, name))
     nc, nd = closure.n_constraints, len(drivers)
     samples = March(closure, tp.q0, z, tp.targets_of, tp.dtargets, options, tp.describe,
                     capture=lambda pt: pt)
@@ -91,17 +95,18 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     world = plant.world_frame()
     g = model.guided
     cols = [kin.gid(b, n) for b, n in labels]
-    axes = [kin.gid(g, n) for n in AXIS_POINTS]
+    axes = [kin.gid(g, n) for n in AXIS_POINTS] if points else None
     driver_cols = [kin.gid(d.body, d.point) for d in drivers]
     N, K = len(samples), len(labels)
     out = {k: np.empty((N, K, 3)) for k in ("p", "v", "a")}
-    omega, alpha = np.empty((N, 3)), np.empty((N, 3))
+    omega, alpha = (np.empty((N, 3)), np.empty((N, 3))) if points else (np.empty((0, 3)),) * 2
     qs, vs, vds = (np.empty((N, plant.num_positions())), np.empty((N, plant.num_velocities())),
                    np.empty((N, plant.num_velocities())))
     residual = 0.0
     for n, s in enumerate(samples):
         plant.SetPositions(ctx, s.q)
-        kin.update()
+        if points:
+            kin.update()
         rhs = np.zeros(closure.n_rows)
         rhs[nc:nc + nd] = gains * zd[n]
         v = lu_solve(s.lu, rhs)
@@ -112,6 +117,10 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         rhs_a[:nc] = -closure.closure_rows(bias)
         rhs_a[nc:nc + nd] = gains * zdd[n] - bias[2, driver_cols]
         vdot = lu_solve(s.lu, rhs_a)
+        qs[n], vs[n], vds[n] = s.q, v, vdot
+        residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
+        if not points:
+            continue
         P = kin.P
         V = (kin.J @ v).reshape(-1, 3)
         A = (kin.J @ vdot).reshape(-1, 3) + bias.T
@@ -121,8 +130,6 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         omega[n] = w
         centripetal = [np.zeros(3)] + [np.cross(w, np.cross(w, R[:, k])) for k in range(3)]
         alpha[n] = axes_rate(R, [A[i] - c for i, c in zip(axes, centripetal)])
-        qs[n], vs[n], vds[n] = s.q, v, vdot
-        residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
     plant.SetVelocities(ctx, np.zeros(plant.num_velocities()))    # leave the context at rest
     return MotionResult(t, z, zd, zdd, [f"{b}/{n}" for b, n in labels], out["p"],
                         out["v"], out["a"], omega, alpha, qs, vs, vds, residual)

@@ -17,3 +17,14 @@ def test_full_sine_period_stays_on_one_branch():
     assert np.abs(fd - motion.v[1:-1]).max() < 1e-3
     # equal travels give equal poses
     assert np.allclose(motion.q[60], motion.q[40], atol=1e-9)
+
+
+def test_states_only_motion_gives_the_same_states():
+    model = MakeSuspensionModel("five_link")
+    t = np.linspace(0.0, 1.0, 21)
+    z = sinusoidal_travel(t, 0.05, 5.0)
+    full = RunMotionAnalysis(model, t, *z)
+    lean = RunMotionAnalysis(model, t, *z, points=False)
+    assert lean.point_names == [] and lean.p_m.shape == (21, 0, 3)
+    for a, b in ((full.q, lean.q), (full.v, lean.v), (full.vdot, lean.vdot)):
+        assert np.array_equal(a, b)
