@@ -15,7 +15,7 @@ import sys
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from drake_susp.core.errors import run_reporting_errors
+from drake_susp.core.errors import UsageError, run_reporting_errors
 from drake_susp.core.io import atomic_output
 from drake_susp.ride.response import MakeRideSimulationDiagram
 from drake_susp.core.progress import ProgressBar
@@ -40,7 +40,7 @@ def run(a):
 
     for opt, val in (("--duration", a.duration), ("--speed", a.speed)):
         if not (val > 0 and math.isfinite(val)):
-            raise ValueError(f"{opt} must be a finite number > 0, got {val:g}")
+            raise UsageError(f"{opt} must be a finite number > 0, got {val:g}")
     sim = MakeRideSimulationDiagram(a.model, a.road_class, a.speed, a.seed, linear=a.linear)
     simulator = Simulator(sim.diagram)
     simulator.get_mutable_integrator().set_target_accuracy(1e-6)

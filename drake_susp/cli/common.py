@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from drake_susp.core.errors import UsageError
+
 __all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL"]
 
 DEFAULT_TRAVEL = "-80:80:1"
@@ -17,21 +19,21 @@ def parse_range(text, what="travel"):
     try:
         nums = [float(p) for p in parts]
     except ValueError:
-        raise ValueError(f"--{what} '{text}': expected start:stop:step numbers") from None
+        raise UsageError(f"--{what} '{text}': expected start:stop:step numbers") from None
     if not all(np.isfinite(nums)):
-        raise ValueError(f"--{what} '{text}': values must be finite numbers")
+        raise UsageError(f"--{what} '{text}': values must be finite numbers")
     if len(nums) == 2:
         nums.append(1.0)
     if len(nums) != 3 or nums[2] <= 0 or nums[1] < nums[0]:
-        raise ValueError(f"--{what} '{text}': expected start:stop:step with stop >= start "
+        raise UsageError(f"--{what} '{text}': expected start:stop:step with stop >= start "
                          "and step > 0")
     a, b, h = nums
     span = (b - a) / h
     if not np.isfinite(span) or span > MAX_POINTS:
-        raise ValueError(f"--{what} '{text}': more than {MAX_POINTS} points")
+        raise UsageError(f"--{what} '{text}': more than {MAX_POINTS} points")
     n = int(np.floor(span + 1e-9)) + 1
     if n > MAX_POINTS:
-        raise ValueError(f"--{what} '{text}': {n} points is too many")
+        raise UsageError(f"--{what} '{text}': {n} points is too many")
     return a + h * np.arange(n)
 
 

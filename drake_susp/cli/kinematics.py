@@ -6,6 +6,7 @@ import numpy as np
 
 from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+from drake_susp.core.errors import UsageError
 
 __all__ = ["add_parser", "run"]
 
@@ -43,14 +44,14 @@ def run(args):
     heave = 0.0
     if args.roll is not None:
         if args.travel is not None or args.mode is not None:
-            raise ValueError("--roll prescribes roll at constant heave; do not combine it "
+            raise UsageError("--roll prescribes roll at constant heave; do not combine it "
                              "with --travel or --mode")
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
         if not np.isfinite(args.heave):
-            raise ValueError(f"--heave {args.heave}: expected a finite number [mm]")
+            raise UsageError(f"--heave {args.heave}: expected a finite number [mm]")
         heave = args.heave * 1e-3
     elif args.heave:
-        raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
+        raise UsageError("--heave sets the ride height of a --roll sweep; for a heave sweep "
                          "use --mode heave --travel ...")
     else:
         mode = args.mode or "parallel"

@@ -4,6 +4,7 @@ import numpy as np
 
 from drake_susp.cli.common import MAX_POINTS
 from drake_susp.core.io import staged_outputs
+from drake_susp.core.errors import UsageError
 
 __all__ = ["add_parser", "run"]
 
@@ -29,9 +30,9 @@ def run(args):
     model = MakeSuspensionModel(args.model)
     if not (np.isfinite([args.duration, args.dt, args.amplitude, args.omega]).all()
             and args.duration > 0 and args.dt > 0):
-        raise ValueError("--duration and --dt must be positive and every number finite")
+        raise UsageError("--duration and --dt must be positive and every number finite")
     if args.duration / args.dt > MAX_POINTS:
-        raise ValueError(f"--duration/--dt gives more than {MAX_POINTS} samples")
+        raise UsageError(f"--duration/--dt gives more than {MAX_POINTS} samples")
     t = np.arange(0.0, args.duration + 1e-12, args.dt)
     z, zd, zdd = sinusoidal_travel(t, args.amplitude * 1e-3, args.omega)
     res = RunMotionAnalysis(model, t, z, zd, zdd, mode=args.mode)

@@ -4,10 +4,13 @@ Every error subclasses a builtin so that callers can catch it generically,
 and carries one message naming the file, the field (or link) and the reason.
 """
 
+import contextlib
 import sys
+import traceback
 
 __all__ = [
     "run_reporting_errors",
+    "drake_model_errors",
     "DrakeSuspError",
     "UsageError",
     "SuspensionDataError",
@@ -55,17 +58,41 @@ class SimulationDivergedError(DrakeSuspError, RuntimeError):
     """A time simulation produced non-finite or runaway states."""
 
 
-#: What a command line turns into "one message, exit status 2" (Drake
-#: reports bad models as RuntimeError).
-USER_ERRORS = (ValueError, RuntimeError, OSError)
+def _one_line(exc):
+    return " ".join(str(exc).split())
+
+
+@contextlib.contextmanager
+def drake_model_errors(source, field="model"):
+    """Where a model is built: Drake's own ``RuntimeError`` for a model it
+    rejects (non-physical inertia, a zero joint axis, an SDFormat error)
+    becomes a :class:`SuspensionDataError` naming ``source``; errors of
+    drake-susp pass through unchanged."""
+    try:
+        yield
+    except DrakeSuspError:
+        raise
+    except RuntimeError as exc:
+        raise SuspensionDataError(source, field,
+                                  f"Drake rejects the model: {_one_line(exc)}") from exc
 
 
 def run_reporting_errors(prog, func, *args):
-    """Call ``func(*args)``; on a user-facing error print one line
-    ``prog: error: message`` on stderr (no traceback) and return 2."""
+    """Call ``func(*args)`` and return its exit status (None counts as 0).
+
+    A :class:`DrakeSuspError` (bad input, geometry that cannot assemble, a
+    diverging simulation) or a file-system ``OSError`` prints one line
+    ``prog: error: message`` on stderr, no traceback, and returns 2.
+    Anything else is a bug in drake-susp: its traceback is printed, then a
+    line saying so, and the status is 1."""
     try:
         return func(*args) or 0
-    except USER_ERRORS as exc:
+    except (DrakeSuspError, OSError) as exc:
         # One line: Drake's own messages can span several.
-        print(f"{prog}: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
+    except Exception:
+        traceback.print_exc()
+        print(f"{prog}: internal error: this is a bug in drake-susp, please report it "
+              "with the traceback above", file=sys.stderr)
+        return 1

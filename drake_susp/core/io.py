@@ -5,6 +5,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from drake_susp.core.errors import UsageError
+
 __all__ = ["atomic_output", "write_text_atomic", "staged_outputs", "check_suffix",
            "IMAGE_SUFFIXES"]
 
@@ -103,4 +105,4 @@ def check_suffix(path, allowed, option):
     """Refuse an output ``path`` (given with command-line ``option``) whose
     ending is not in ``allowed``; ``None`` passes."""
     if path is not None and not str(path).lower().endswith(allowed):
-        raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
+        raise UsageError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from drake_susp.core.errors import SimulationDivergedError
+from drake_susp.core.errors import SimulationDivergedError, UsageError
 
 __all__ = ["AdvanceWithChecks"]
 
@@ -15,7 +15,7 @@ def AdvanceWithChecks(simulator, t_final, label, chunks=50, state_limit=1e3, pro
     :class:`SimulationDivergedError` names ``label`` and the time.
     ``progress(done, total)`` is called after each step."""
     if not (np.isfinite(t_final) and t_final > 0):
-        raise ValueError(f"{label}: field 'duration': must be a finite number > 0, "
+        raise UsageError(f"{label}: field 'duration': must be a finite number > 0, "
                          f"got {t_final}")
     ctx = simulator.get_context()
     t0 = ctx.get_time()

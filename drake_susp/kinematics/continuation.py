@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from drake_susp.core.linalg import lu_factor, lu_rcond, lu_solve
 
-from drake_susp.core.errors import AssemblyError, SingularConfigurationError
+from drake_susp.core.errors import AssemblyError, SingularConfigurationError, UsageError
 from drake_susp.kinematics.position import LeastSquaresPose, SolveOptions, SolvePose
 
 __all__ = ["PosePoint", "March"]
@@ -48,7 +48,7 @@ def March(closure, q0, params, targets_of, dtargets, options=SolveOptions(),
     ``params``."""
     params = np.asarray(params, float)
     if not np.all(np.isfinite(params)):
-        raise ValueError("sweep values must be finite numbers")
+        raise UsageError("sweep values must be finite numbers")
     order = np.argsort(params)
     pos = [i for i in order if params[i] >= 0]
     neg = [i for i in order[::-1] if params[i] < 0]

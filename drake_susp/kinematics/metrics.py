@@ -34,6 +34,8 @@ than raising.
 
 import numpy as np
 
+from drake_susp.core.errors import UsageError
+
 __all__ = [
     # wheel-plane geometry
     "downward_in_plane",
@@ -84,7 +86,7 @@ _Z = np.array([0.0, 0.0, 1.0])
 def _vec(x, name="vector"):
     x = np.asarray(x, dtype=float)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
-        raise ValueError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
+        raise UsageError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
     return x
 
 
@@ -97,7 +99,7 @@ def _scalar_out(x):
 def _sigma(sigma):
     s = np.asarray(sigma, dtype=float)
     if not np.all(np.abs(s) == 1.0):
-        raise ValueError("sigma must be +1 (left wheel) or -1 (right wheel)")
+        raise UsageError("sigma must be +1 (left wheel) or -1 (right wheel)")
     return s
 
 
@@ -451,7 +453,7 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     """
     R = np.asarray(R, dtype=float)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
-        raise ValueError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
+        raise UsageError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
     cy = np.hypot(R[..., 0, 0], R[..., 1, 0])
     phi_y = np.arctan2(-R[..., 2, 0], cy)
     lock = cy <= gimbal_tol
@@ -528,7 +530,7 @@ def anti_geometry_angle(P, svic, axle):
     elif axle == "rear":
         dx = S[..., 0] - P[..., 0]
     else:
-        raise ValueError("axle must be 'front' or 'rear'")
+        raise UsageError("axle must be 'front' or 'rear'")
     return _scalar_out(np.arctan2(S[..., 2] - P[..., 2], dx))
 
 

@@ -19,6 +19,7 @@ from drake_susp.kinematics.closure import AXIS_POINTS, axes_rate
 from drake_susp.kinematics.continuation import March
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import MakeTravelProblem
+from drake_susp.core.errors import UsageError
 
 __all__ = ["MotionResult", "RunMotionAnalysis", "sinusoidal_travel"]
 
@@ -68,11 +69,11 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     For a rigid axle ``mode`` sets how the two wheels follow z (parallel,
     opposite, single).  Returns a :class:`MotionResult`."""
     if mode not in ("parallel", "opposite", "single"):
-        raise ValueError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
+        raise UsageError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
                          "parallel, opposite, single")
     t, z, zd, zdd = (np.asarray(a, float) for a in (t, z, zd, zdd))
     if not all(np.all(np.isfinite(a)) for a in (t, z, zd, zdd)):
-        raise ValueError("the travel history contains non-finite values")
+        raise UsageError("the travel history contains non-finite values")
     tp = MakeTravelProblem(model, mode, options)
     closure, drivers, gains = tp.closure, tp.drivers, tp.gains
     kin = closure.kin

@@ -19,6 +19,7 @@ from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_l
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
+from drake_susp.core.errors import UsageError
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
@@ -61,7 +62,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     spec = model.spec
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":
-        raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+        raise UsageError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
     if heave:
         check_mode(model, "roll")                        # refuse a non-axle before heaving
     q_start = _heaved_pose(model, heave, options) if heave else None

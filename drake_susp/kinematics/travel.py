@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drake_susp.kinematics.closure import Driver
+from drake_susp.core.errors import UsageError
 
 __all__ = ["TRAVEL_MODES", "TravelProblem", "MakeTravelProblem", "check_mode"]
 
@@ -56,26 +57,26 @@ class TravelProblem:
 
 def _drivers(model, mode):
     if mode not in TRAVEL_MODES:
-        raise ValueError(f"mode '{mode}' is not one of {TRAVEL_MODES}")
+        raise UsageError(f"mode '{mode}' is not one of {TRAVEL_MODES}")
     g = model.guided
     wheels = model.spec.guided.wheels
     cp = model.carrier_points
     if mode in ("roll", "heave"):
         if len(wheels) < 2:
-            raise ValueError(f"mode '{mode}' applies to a rigid axle; '{model.spec.name}' is "
+            raise UsageError(f"mode '{mode}' applies to a rigid axle; '{model.spec.name}' is "
                              "an independent corner")
         return [Driver("heave", "point_z", g, "_origin"), Driver("roll", "roll", g)], \
             np.array([0.0, 1.0] if mode == "roll" else [1.0, 0.0])
     if mode == "steer":
         if len(wheels) != 1 or model.rack_index is None:
-            raise ValueError(f"mode 'steer' needs a steerable independent corner (a tie rod "
+            raise UsageError(f"mode 'steer' needs a steerable independent corner (a tie rod "
                              f"with steer: true); '{model.spec.name}' has none")
         w = wheels[0]
         return [Driver("travel", "point_z", g, w.center_point, p_B=tuple(cp[w.center_point]))], \
             np.array([0.0])
     if len(wheels) == 1:
         if mode == "opposite":
-            raise ValueError(f"mode 'opposite' needs two wheels on one guided body; "
+            raise UsageError(f"mode 'opposite' needs two wheels on one guided body; "
                              f"'{model.spec.name}' is an independent corner (use parallel)")
         w = wheels[0]
         return [Driver("travel", "point_z", g, w.center_point, p_B=tuple(cp[w.center_point]))], \

@@ -8,6 +8,7 @@ from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
                                     RigidBody, RotationalInertia, RpyFloatingJoint,
                                     SpatialInertia, UniversalJoint, WeldJoint)
 
+from drake_susp.core.errors import drake_model_errors
 from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
@@ -80,8 +81,9 @@ def MakeSuspensionPlant(spec, time_step=1e-3, gravity=True):
     if time_step > 0:
         from pydrake.multibody.plant import DiscreteContactApproximation
         plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
-    AddSuspension(plant, topology)
-    if not gravity:
-        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
-    plant.Finalize()
+    with drake_model_errors(spec.source_file):
+        AddSuspension(plant, topology)
+        if not gravity:
+            plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
+        plant.Finalize()
     return plant, topology

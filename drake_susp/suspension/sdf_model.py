@@ -24,7 +24,7 @@ from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 from pydrake.multibody.tree import BodyIndex
 
 from drake_susp.kinematics.closure import LoopClosure
-from drake_susp.core.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError, UsageError, drake_model_errors
 from drake_susp.suspension.loader import load_suspension, shipped_models
 from drake_susp.suspension.model import SuspensionModel
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
@@ -142,11 +142,12 @@ def LoadSdfSuspensionModel(model, sdf_path=None, time_step=1e-3):
         sdf_path = shipped_sdf_path(spec.name)
     sdf_path = Path(sdf_path)
     if not time_step > 0:
-        raise ValueError("ball constraints need a discrete plant (time_step > 0)")
+        raise UsageError("ball constraints need a discrete plant (time_step > 0)")
     plant = MultibodyPlant(time_step)
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
-    Parser(plant).AddModels(str(sdf_path))
-    plant.Finalize()
+    with drake_model_errors(sdf_path):
+        Parser(plant).AddModels(str(sdf_path))
+        plant.Finalize()
     balls, springs = read_sdf_constraints(sdf_path)
     if len(balls) != plant.num_constraints():
         raise SuspensionDataError(sdf_path, "drake:ball_constraint",

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.core.geometry import frame_with_z, rs_arm_frame
 
 __all__ = ["BodyDef", "JointDef", "BallDef", "SpringDamperDef", "TopMountSpringDef",
@@ -159,7 +160,8 @@ def MakeTopology(spec):
 
     struts = [l for l in spec.links if l.type == "SC"]
     if len(struts) > 1:
-        raise ValueError("the template supports one SC strut per guided body")
+        raise SuspensionDataError(spec.source_file, "links",
+                                  "the template supports one SC strut per guided body")
     strut_bodies = {}
     if not struts:
         joints.append(JointDef(f"{g.name}_floating", "rpy_floating", GROUND, g.name,

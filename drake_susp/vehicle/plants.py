@@ -61,7 +61,7 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain
 
-from drake_susp.core.errors import SuspensionDataError
+from drake_susp.core.errors import SuspensionDataError, drake_model_errors
 from drake_susp.vehicle.params import (
     COORDINATES,
     VehicleParameters,
@@ -410,9 +410,15 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
         preloads: element name -> preload, see ``VehiclePlant.preloads``;
             None means every element is unstressed at the design pose.
 
-    Returns: VehiclePlant (finalized).
+    Returns: VehiclePlant (finalized).  Drake's own errors for a model it
+    rejects become a SuspensionDataError naming the parameter file.
     """
     params = as_vehicle_parameters(params)
+    with drake_model_errors(params.path):
+        return _BuildVehiclePlant(params, gravity, preloads)
+
+
+def _BuildVehiclePlant(params, gravity, preloads):
     layout = MakeVehicleLayout(params)
     preloads = dict(preloads or {})
     plant = MultibodyPlant(0.0)
@@ -469,7 +475,7 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
     q_index = np.array([joints[c].position_start() for c in layout.coordinates], dtype=int)
     vi = np.array([joints[c].velocity_start() for c in layout.coordinates], dtype=int)
     if plant.num_positions() != len(layout.coordinates) or not np.array_equal(q_index, vi):
-        raise RuntimeError("internal: coordinate bookkeeping does not match the plant")
+        raise AssertionError("internal: coordinate bookkeeping does not match the plant")
     return VehiclePlant(plant, layout, params, q_index, bodies, springs, lengths, preloads,
                         gravity)
 

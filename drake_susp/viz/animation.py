@@ -19,6 +19,7 @@ from pydrake.geometry import Cylinder, Meshcat, Rgba, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
 
 from drake_susp.core.io import atomic_output
+from drake_susp.core.errors import UsageError
 
 __all__ = ["WriteSweepAnimationHtml"]
 
@@ -61,7 +62,7 @@ def _AddBodyGeometry(meshcat, path, points, segments, rgba, point_radius,
         meshcat.SetTransform(f"{path}/points/{name}", RigidTransform(np.asarray(p, float)))
     for a, b in segments:
         if a not in points or b not in points:
-            raise ValueError(f"link ({a}, {b}) names a point not on body '{path}'")
+            raise UsageError(f"link ({a}, {b}) names a point not on body '{path}'")
         seg = _segment_pose(points[a], points[b])
         if seg is None:
             continue
@@ -92,15 +93,15 @@ def _checked_poses(body_points, body_poses):
     """Validate ``body_poses`` against ``body_points``; returns (dict of
     (N,4,4) float arrays, N)."""
     if set(body_poses) != set(body_points):
-        raise ValueError(f"body_poses bodies {sorted(body_poses)} != "
+        raise UsageError(f"body_poses bodies {sorted(body_poses)} != "
                          f"body_points bodies {sorted(body_points)}")
     poses = {b: np.asarray(X, dtype=float) for b, X in body_poses.items()}
     counts = {X.shape[0] if X.ndim == 3 else -1 for X in poses.values()}
     if any(X.ndim != 3 or X.shape[1:] != (4, 4) for X in poses.values()) or len(counts) != 1:
-        raise ValueError("body_poses must all be (N, 4, 4) arrays of one length N")
+        raise UsageError("body_poses must all be (N, 4, 4) arrays of one length N")
     n = counts.pop()
     if n < 1:
-        raise ValueError("body_poses hold no frames")
+        raise UsageError("body_poses hold no frames")
     return poses, n
 
 

@@ -26,6 +26,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from drake_susp.core.io import atomic_output
+from drake_susp.core.errors import UsageError
 
 __all__ = ["plot_kc_panels", "plot_axle_figure", "KC_PANELS", "AXLE_PANELS"]
 
@@ -110,15 +111,15 @@ def _save_panel_figure(columns, panels, x_name, path, *, title, ncols,
     default).  Returns ``path`` as a Path."""
     x = _finite_column(columns, x_name)
     if x is None:
-        raise ValueError(f"sweep column '{x_name}' is absent or all non-finite")
+        raise UsageError(f"sweep column '{x_name}' is absent or all non-finite")
     present = _present_panels(columns, panels)
     if not present:
-        raise ValueError(f"none of the columns of the panels is present: "
+        raise UsageError(f"none of the columns of the panels is present: "
                          f"{[name for p in panels for name, _ in p.curves]}")
     bad = [name for p in panels for name, _ in p.curves
            if name in columns and np.size(columns[name]) != x.size]
     if bad:
-        raise ValueError(f"columns {bad} differ in length from '{x_name}' ({x.size})")
+        raise UsageError(f"columns {bad} differ in length from '{x_name}' ({x.size})")
 
     ncols = min(ncols, len(present))
     nrows = math.ceil(len(present) / ncols)
