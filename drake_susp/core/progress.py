@@ -1,34 +1,44 @@
-"""A minimal progress reporter on stderr for long runs."""
-
-import sys
-import time
+"""Progress of long runs on stderr, drawn by ``tqdm``."""
 
 __all__ = ["ProgressBar"]
 
 
 class ProgressBar:
-    """Callable ``(done, total)`` that redraws a one-line bar on stderr at
-    most every ``interval`` seconds; silent when ``enabled`` is False."""
+    """Callable ``progress(done, total)`` for the analyses' ``progress=``
+    argument, drawn as a ``tqdm`` bar on ``stream`` (default stderr) redrawn
+    at most every ``interval`` seconds.  Silent, and ``tqdm`` not even
+    imported (35 ms), when ``enabled`` is False (``--quiet``).  The bar
+    closes when ``done`` reaches ``total``, or on :meth:`close`."""
 
     def __init__(self, label, enabled=True, interval=0.2, stream=None):
         self.label = label
         self.enabled = enabled
         self.interval = interval
-        self.stream = stream or sys.stderr
-        self._last = 0.0
-        self._start = time.perf_counter()
+        self.stream = stream
+        self._bar = None
 
     def __call__(self, done, total):
         if not self.enabled:
             return
-        now = time.perf_counter()
-        if done < total and now - self._last < self.interval:
-            return
-        self._last = now
-        frac = done / max(total, 1)
-        bar = "#" * int(30 * frac)
-        self.stream.write(f"\r{self.label} [{bar:<30}] {done}/{total} "
-                          f"{now - self._start:6.2f} s")
+        if self._bar is None:
+            from tqdm import tqdm
+            self._bar = tqdm(total=total, desc=self.label, file=self.stream,
+                             mininterval=self.interval, leave=True, dynamic_ncols=True)
+        if self._bar.total != total:
+            self._bar.total = total
+        self._bar.update(done - self._bar.n)
         if done >= total:
-            self.stream.write("\n")
-        self.stream.flush()
+            self.close()
+
+    def close(self):
+        """Finish the bar (idempotent); the next call starts a new one."""
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
