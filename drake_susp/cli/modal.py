@@ -121,17 +121,13 @@ def run_modal(args):
         rim = MakeRoadInputModel(result.linear_model)
         figs.append((plots.plot_transmissibility(rim, f"{result.scheme}: transmissibility",
                                                  speed=args.speed), args.frf))
-    try:
-        with staged_outputs(args.report, args.json, args.plot, args.frf) as tmp:
-            if args.report:
-                tmp[str(Path(args.report))].write_text(text)
-            if payload is not None:
-                tmp[str(Path(args.json))].write_text(payload)
-            for fig, path in figs:
-                plots.save_figure(fig, tmp[str(Path(path))], fmt=Path(path).suffix[1:])
-    finally:
-        for fig, _ in figs:
-            plots.close_figure(fig)
+    with staged_outputs(args.report, args.json, args.plot, args.frf) as tmp:
+        if args.report:
+            tmp[str(Path(args.report))].write_text(text)
+        if payload is not None:
+            tmp[str(Path(args.json))].write_text(payload)
+        for fig, path in figs:
+            plots.save_figure(fig, tmp[str(Path(path))], fmt=Path(path).suffix[1:])
     if not (args.report or args.json or args.plot or args.frf):
         head = text.split("## Matrices")[0]
         sys.stdout.write(head)

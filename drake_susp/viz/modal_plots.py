@@ -1,19 +1,25 @@
-"""Plots of mode shapes and road-input transmissibility (matplotlib, Agg).
+"""Plots of mode shapes and road-input transmissibility.
 
-The functions draw into a new figure and return it; ``save_figure`` writes
-it atomically (temporary file, then rename).
+The functions draw into a new :class:`matplotlib.figure.Figure` with its
+own Agg canvas (no pyplot, no backend chosen for the user) and return it;
+``save_figure`` writes it atomically (temporary file, then rename).
 """
 
-import matplotlib
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from drake_susp.core.io import atomic_output  # noqa: E402
-from drake_susp.ride.response import heave_transmissibility, road_frf  # noqa: E402
+from drake_susp.core.io import atomic_output
+from drake_susp.ride.response import heave_transmissibility, road_frf
 
 __all__ = ["plot_mode_shapes", "plot_transmissibility", "save_figure", "close_figure"]
+
+
+def _agg_figure(**kwargs):
+    """A Figure drawn by its own Agg canvas."""
+    fig = Figure(**kwargs)
+    FigureCanvasAgg(fig)
+    return fig
 
 
 def plot_mode_shapes(result, max_modes=None):
@@ -21,7 +27,8 @@ def plot_mode_shapes(result, max_modes=None):
     n = result.num_dof if max_modes is None else min(max_modes, result.num_dof)
     cols = min(4, n)
     rows = int(np.ceil(n / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 2.6 * rows), squeeze=False)
+    fig = _agg_figure(figsize=(3.6 * cols, 2.6 * rows))
+    axes = fig.subplots(rows, cols, squeeze=False)
     coords = list(result.coordinates)
     x = np.arange(len(coords))
     for k in range(rows * cols):
@@ -61,7 +68,8 @@ def plot_transmissibility(rim, title="", speed=None, f_hz=None):
                [i for i, s in enumerate(names) if s.startswith("travel_")]),
               ("dynamic tyre load per road height [N/m]",
                [i for i, s in enumerate(names) if s.startswith("tyre_load_")])]
-    fig, axes = plt.subplots(len(groups), 2, figsize=(12, 3.2 * len(groups)), squeeze=False)
+    fig = _agg_figure(figsize=(12, 3.2 * len(groups)))
+    axes = fig.subplots(len(groups), 2, squeeze=False)
     for g, (label, idx) in enumerate(groups):
         left = [(np.abs(Hh[:, i]), "-", names[i]) for i in idx]
         if Hv is not None:
@@ -94,17 +102,15 @@ def _loglog_panel(ax, f, curves, floor=1e-8):
 
 def save_figure(fig, path, dpi=110, fmt=None):
     """Write a figure (atomically when ``fmt`` is None; with ``fmt`` given,
-    ``path`` is already a staged temporary file) and close it."""
-    try:
-        if fmt is not None:
-            fig.savefig(path, dpi=dpi, format=fmt)
-            return
-        with atomic_output(path) as tmp:
-            fig.savefig(tmp, dpi=dpi, format=str(path).rsplit(".", 1)[-1] if "." in str(path)
-                        else "png")
-    finally:
-        plt.close(fig)
+    ``path`` is already a staged temporary file)."""
+    if fmt is not None:
+        fig.savefig(path, dpi=dpi, format=fmt)
+        return
+    with atomic_output(path) as tmp:
+        fig.savefig(tmp, dpi=dpi, format=str(path).rsplit(".", 1)[-1] if "." in str(path)
+                    else "png")
 
 
 def close_figure(fig):
-    plt.close(fig)
+    """Kept for callers of the pyplot version: a Figure not made by pyplot
+    holds no global state, so there is nothing to close."""
