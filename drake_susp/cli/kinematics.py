@@ -79,14 +79,8 @@ def _write_kinematics_outputs(args, model, mode, result, tmp):
     if args.csv:
         write_columns_csv(result.columns, tmp[args.csv])
     if args.plot:
-        from drake_susp.viz.kinematics_plots import plot_axle_figure, plot_kc_panels
-        title = f"{model.spec.name} ({mode})"
-        if model.spec.template == "rigid_axle":
-            plot_axle_figure(result.columns, tmp[args.plot], title=title,
-                             x={"roll": "roll_deg", "opposite": "roll_deg",
-                                "heave": "heave_mm"}.get(mode, "left_travel_mm"))
-        else:
-            plot_kc_panels(result.columns, tmp[args.plot], title=title, x=result.parameter)
+        from drake_susp.viz.kinematics_plots import plot_sweep
+        plot_sweep(result, tmp[args.plot])
     if args.html:
         from drake_susp.viz.animation import WriteSweepAnimationHtml
         ground = {n: p for n, p in model.body_points["ground"].items()}

@@ -36,20 +36,9 @@ def run(args):
     t = np.arange(0.0, args.duration + 1e-12, args.dt)
     z, zd, zdd = sinusoidal_travel(t, args.amplitude * 1e-3, args.omega)
     res = RunMotionAnalysis(model, t, z, zd, zdd, mode=args.mode)
-    cols = {"t_s": t, "travel_mm": z * 1e3, "travel_rate_mps": zd, "travel_accel_mps2": zdd}
-    for k, name in enumerate(res.point_names):
-        label = name.replace("/", "__")
-        for j, ax in enumerate("xyz"):
-            cols[f"{label}_v{ax}_mps"] = res.v_mps[:, k, j]
-        for j, ax in enumerate("xyz"):
-            cols[f"{label}_a{ax}_mps2"] = res.a_mps2[:, k, j]
-    for j, ax in enumerate("xyz"):
-        cols[f"omega_{ax}_radps"] = res.omega_radps[:, j]
-    for j, ax in enumerate("xyz"):
-        cols[f"alpha_{ax}_radps2"] = res.alpha_radps2[:, j]
     if args.csv:
         with staged_outputs(args.csv) as tmp:
-            write_columns_csv(cols, tmp[args.csv])
+            write_columns_csv(res.columns, tmp[args.csv])
     print(f"{model.spec.name}: {len(t)} samples, max residual {res.max_residual_m:.2e} m, "
           f"peak |omega| {np.abs(res.omega_radps).max():.4g} rad/s, "
           f"peak |alpha| {np.abs(res.alpha_radps2).max():.4g} rad/s^2")

@@ -49,6 +49,28 @@ class MotionResult:
     vdot: np.ndarray
     max_residual_m: float
 
+    @property
+    def columns(self):
+        """The result as a table: column name -> (N,) array, units in the
+        names: ``t_s``, ``travel_mm``, ``travel_rate_mps``,
+        ``travel_accel_mps2``; per point ``<body>__<point>_v{x,y,z}_mps``
+        and ``_a{x,y,z}_mps2`` (world axes); ``omega_{x,y,z}_radps`` and
+        ``alpha_{x,y,z}_radps2`` of the guided body."""
+        cols = {"t_s": self.t_s, "travel_mm": self.travel_m * 1e3,
+                "travel_rate_mps": self.travel_rate_mps,
+                "travel_accel_mps2": self.travel_accel_mps2}
+        for k, name in enumerate(self.point_names):
+            label = name.replace("/", "__")
+            for j, ax in enumerate("xyz"):
+                cols[f"{label}_v{ax}_mps"] = self.v_mps[:, k, j]
+            for j, ax in enumerate("xyz"):
+                cols[f"{label}_a{ax}_mps2"] = self.a_mps2[:, k, j]
+        for j, ax in enumerate("xyz"):
+            cols[f"omega_{ax}_radps"] = self.omega_radps[:, j]
+        for j, ax in enumerate("xyz"):
+            cols[f"alpha_{ax}_radps2"] = self.alpha_radps2[:, j]
+        return cols
+
     def point(self, label):
         """(p, v, a) arrays (N, 3) of point 'body/point'."""
         i = self.point_names.index(label)

@@ -27,6 +27,8 @@ SWEEP_MODES = TRAVEL_MODES
 #: The parameter column of each sweep mode (default travel_mm).
 _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
+#: The column an axle sweep is plotted against, by mode (default left_travel_mm).
+_AXLE_PLOT_AXIS = {"roll": "roll_deg", "opposite": "roll_deg", "heave": "heave_mm"}
 
 
 @dataclass
@@ -38,7 +40,8 @@ class KinematicSweepResult:
     name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
-    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``).
+    ``template``: the suspension template (``rigid_axle`` or a corner's)."""
     model: str
     mode: str
     parameter: str
@@ -48,6 +51,21 @@ class KinematicSweepResult:
     max_residual_m: float
     assembly: object
     iterations: np.ndarray = field(default=None)
+    template: str = None
+
+    @property
+    def is_axle(self):
+        """True for a rigid-axle sweep (both wheels on one guided body)."""
+        return self.template == "rigid_axle"
+
+    @property
+    def plot_axis(self):
+        """The column a plot of this sweep draws against: the parameter of a
+        corner sweep; for an axle the roll (roll, opposite travel), the
+        axle-centre heave (heave) or the left-wheel travel (parallel, single)."""
+        if not self.is_axle:
+            return self.parameter
+        return _AXLE_PLOT_AXIS.get(self.mode, "left_travel_mm")
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
@@ -88,7 +106,8 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     body_poses = probe.body_poses(raw["q"]) if poses else {}
     return KinematicSweepResult(spec.name, mode, parameter,
                                 columns, raw["q"], body_poses,
-                                float(np.max(raw["residual"])), tp.report, raw["iterations"])
+                                float(np.max(raw["residual"])), tp.report, raw["iterations"],
+                                spec.template)
 
 
 def _heaved_pose(model, heave, options):

@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 from drake_susp.core.io import atomic_output
 from drake_susp.core.errors import UsageError
 
-__all__ = ["plot_kc_panels", "plot_axle_figure", "KC_PANELS", "AXLE_PANELS"]
+__all__ = ["plot_sweep", "plot_kc_panels", "plot_axle_figure", "KC_PANELS", "AXLE_PANELS"]
 
 Panel = namedtuple("Panel", ["label", "curves"])
 """One axes: ``label`` is the characteristic's axis label (with unit);
@@ -208,3 +208,14 @@ def plot_axle_figure(columns, path, title=None, x="roll_deg"):
     return _save_panel_figure(columns, AXLE_PANELS, x, path,
                               title=title, ncols=2, x_vertical=False,
                               note=_roll_steer_note(columns))
+
+
+def plot_sweep(result, path, title=None):
+    """Write the figure of a :class:`~drake_susp.kinematics.sweep.KinematicSweepResult`:
+    the axle figure (:func:`plot_axle_figure`) for a rigid axle, the K&C
+    panels (:func:`plot_kc_panels`) for a corner, against the sweep's
+    ``plot_axis`` column.  ``title`` defaults to 'model (mode)'.  Returns
+    ``path`` as a Path."""
+    title = f"{result.model} ({result.mode})" if title is None else title
+    plot = plot_axle_figure if result.is_axle else plot_kc_panels
+    return plot(result.columns, path, title=title, x=result.plot_axis)
