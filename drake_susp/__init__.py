@@ -6,18 +6,15 @@ modal analysis of full-vehicle ride models.  SI units, ISO 8855 axes
 (x forward, y left, z up) everywhere in the API.
 """
 
-from drake_susp.core.errors import (AssemblyError, SimulationDivergedError, SingularConfigurationError,
-                     SuspensionDataError)
-from drake_susp.suspension.loader import load_suspension, shipped_models
-from drake_susp.suspension.model import MakeSuspensionModel, SuspensionModel
-from drake_susp.kinematics.motion import MotionResult, RunMotionAnalysis, sinusoidal_travel
-from drake_susp.kinematics.sweep import KinematicSweepResult, RunKinematicSweep
+# Public names, imported on first use (PEP 562) so that `import drake_susp`
+# and each CLI subcommand load only what they touch.
+from drake_susp.core.lazy import lazy_exports
 
-__all__ = [
-    "AssemblyError", "SimulationDivergedError", "SingularConfigurationError",
-    "SuspensionDataError",
-    "load_suspension", "shipped_models",
-    "MakeSuspensionModel", "SuspensionModel",
-    "RunKinematicSweep", "KinematicSweepResult",
-    "RunMotionAnalysis", "MotionResult", "sinusoidal_travel",
-]
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    ".core.errors": ["AssemblyError", "SimulationDivergedError", "SingularConfigurationError",
+                     "SuspensionDataError", "DrakeSuspError", "UsageError"],
+    ".suspension.loader": ["load_suspension", "shipped_models"],
+    ".suspension.model": ["MakeSuspensionModel", "SuspensionModel"],
+    ".kinematics.sweep": ["RunKinematicSweep", "KinematicSweepResult"],
+    ".kinematics.motion": ["RunMotionAnalysis", "MotionResult", "sinusoidal_travel"],
+})

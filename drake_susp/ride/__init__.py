@@ -9,68 +9,15 @@ Submodules:
 Conventions and choices: docs/ride.md.
 """
 
-from drake_susp.ride.frf import (
-    RideResponse,
-    rms_response_to_road,
-    road_input_frf,
-    state_space_frf,
-)
-from drake_susp.ride.iso2631 import (
-    COMFORT_BANDS,
-    WEIGHTINGS,
-    ComfortMetrics,
-    comfort_label,
-    comfort_metrics,
-    weight_time_signal,
-    weighted_rms_from_psd,
-    weighting_filter,
-    weighting_response,
-)
-from drake_susp.ride.iso8608 import (
-    N0,
-    ROAD_CLASS_GD0,
-    HarmonicRoadProfile,
-    angular_psd,
-    band_variance,
-    class_limits,
-    displacement_psd,
-    random_road_profile,
-    road_class_from_gd0,
-    synthesize_profile,
-    temporal_psd,
-)
-from drake_susp.ride.road_source import BumpProfile, RoadProfileSource, bump_profile
+from drake_susp.core.lazy import lazy_exports
 
-__all__ = [
-    # ISO 8608
-    "N0",
-    "ROAD_CLASS_GD0",
-    "class_limits",
-    "road_class_from_gd0",
-    "displacement_psd",
-    "angular_psd",
-    "temporal_psd",
-    "band_variance",
-    "HarmonicRoadProfile",
-    "random_road_profile",
-    "synthesize_profile",
-    # ISO 2631-1
-    "WEIGHTINGS",
-    "COMFORT_BANDS",
-    "weighting_response",
-    "weighting_filter",
-    "weight_time_signal",
-    "weighted_rms_from_psd",
-    "ComfortMetrics",
-    "comfort_metrics",
-    "comfort_label",
-    # FRF / ride response
-    "state_space_frf",
-    "road_input_frf",
-    "RideResponse",
-    "rms_response_to_road",
-    # Drake road input
-    "RoadProfileSource",
-    "BumpProfile",
-    "bump_profile",
-]
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    ".frf": ["state_space_frf", "road_input_frf", "RideResponse", "rms_response_to_road"],
+    ".iso2631": ["WEIGHTINGS", "COMFORT_BANDS", "weighting_response", "weighting_filter",
+                 "weight_time_signal", "weighted_rms_from_psd", "ComfortMetrics",
+                 "comfort_metrics", "comfort_label"],
+    ".iso8608": ["N0", "ROAD_CLASS_GD0", "class_limits", "road_class_from_gd0",
+                 "displacement_psd", "angular_psd", "temporal_psd", "band_variance",
+                 "HarmonicRoadProfile", "random_road_profile", "synthesize_profile"],
+    ".road_source": ["RoadProfileSource", "BumpProfile", "bump_profile"],
+})

@@ -10,53 +10,16 @@ Conventions: ISO 8855 body axes (x forward, y left, z up), SI units, the
 paper's generalized coordinates and signs (see plants). Details: docs/modal.md.
 """
 
-from drake_susp.vehicle.closed_form import (
-    ClosedFormCheck,
-    ClosedFormMatrices,
-    closed_form_matrices,
-    compare_with_closed_form,
-    paper_assumption_parameters,
-    quarter_car_frequencies,
-)
-from drake_susp.vehicle.linearize import (
-    LinearVehicleModel,
-    LinearizeVehicle,
-    SolveStaticEquilibrium,
-    StaticEquilibrium,
-)
-from drake_susp.vehicle.modes import ComputeModes, ModalResult
-from drake_susp.vehicle.params import (
-    VehicleParameters,
-    load_vehicle_parameters,
-    shipped_vehicle_names,
-)
-from drake_susp.vehicle.plants import (
-    COORDINATES,
-    MakeVehicleDiagram,
-    MakeVehicleLayout,
-    MakeVehiclePlant,
-    VehiclePlant,
-)
+from drake_susp.core.lazy import lazy_exports
 
-__all__ = [
-    "ComputeModes",
-    "ModalResult",
-    "MakeVehiclePlant",
-    "MakeVehicleLayout",
-    "MakeVehicleDiagram",
-    "VehiclePlant",
-    "COORDINATES",
-    "load_vehicle_parameters",
-    "shipped_vehicle_names",
-    "VehicleParameters",
-    "SolveStaticEquilibrium",
-    "StaticEquilibrium",
-    "LinearizeVehicle",
-    "LinearVehicleModel",
-    "closed_form_matrices",
-    "ClosedFormMatrices",
-    "compare_with_closed_form",
-    "ClosedFormCheck",
-    "paper_assumption_parameters",
-    "quarter_car_frequencies",
-]
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    ".closed_form": ["closed_form_matrices", "ClosedFormMatrices", "compare_with_closed_form",
+                     "ClosedFormCheck", "paper_assumption_parameters",
+                     "quarter_car_frequencies"],
+    ".linearize": ["SolveStaticEquilibrium", "StaticEquilibrium", "LinearizeVehicle",
+                   "LinearVehicleModel"],
+    ".modes": ["ComputeModes", "ModalResult"],
+    ".params": ["load_vehicle_parameters", "shipped_vehicle_names", "VehicleParameters"],
+    ".plants": ["MakeVehiclePlant", "MakeVehicleLayout", "MakeVehicleDiagram", "VehiclePlant",
+                "COORDINATES"],
+})
