@@ -14,7 +14,7 @@ def add_parser(sub):
 
 
 def run(args):
-    from drake_susp.suspension.describe import describe_model
+    from drake_susp.kinematics.describe import describe_model
     from drake_susp.suspension.model import MakeSuspensionModel
     from drake_susp.core.tables import to_jsonable
 

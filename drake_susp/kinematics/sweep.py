@@ -15,6 +15,7 @@ import numpy as np
 
 from drake_susp.core.linalg import lu_solve
 from . import metrics as km
+from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_length
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
@@ -92,7 +93,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     samples = March(closure, tp.q0, np.concatenate([[0.0], values]), tp.targets_of,
                     tp.dtargets, options, tp.describe, progress, capture=probe.capture)
     # Sample 0 is the design pose: the reference of every displacement.
-    samples[0] = _capture_at(probe, closure, model.Assemble(options)[0], tp.dtargets) \
+    samples[0] = _capture_at(probe, closure, AssembleModel(model, options)[0], tp.dtargets) \
         if heave else samples[0]
     raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
     parameter = _PARAMETER.get(mode, "travel_mm")

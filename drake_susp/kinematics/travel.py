@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drake_susp.kinematics.assembly import AssembleModel, MakeClosure
 from drake_susp.kinematics.closure import Driver
 from drake_susp.core.errors import UsageError
 
@@ -96,10 +97,10 @@ def MakeTravelProblem(model, mode, options, q_start=None):
     parameter is 0 at the assembled design pose, or at ``q_start`` (a
     consistent pose, e.g. an axle already heaved) if given."""
     drivers, gains = _drivers(model, mode)
-    q0, report = model.Assemble(options)
+    q0, report = AssembleModel(model, options)
     if q_start is not None:
         q0 = np.asarray(q_start, float)
-    closure = model.MakeClosure(drivers)
+    closure = MakeClosure(model, drivers)
     closure.set_positions(q0)
     r0, _ = closure.evaluate()
     nc, nd = closure.n_constraints, len(drivers)

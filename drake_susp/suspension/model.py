@@ -2,24 +2,20 @@
 analyses measure.  Built from a data file (builder route) or loaded from the
 generated SDFormat file (parser route); both expose the same interface."""
 
-import dataclasses
-
 import numpy as np
 from pydrake.multibody.tree import BodyIndex, JointIndex
 
 from drake_susp.suspension.builder import MakeSuspensionPlant
-from drake_susp.kinematics.closure import Driver, LoopClosure
-from drake_susp.core.errors import AssemblyError
 from drake_susp.suspension.loader import load_suspension
-from drake_susp.kinematics.position import AssembleDesign, SolveOptions
 from drake_susp.suspension.spec import SuspensionSpec
-from drake_susp.suspension.topology import GROUND, BallDef
+from drake_susp.suspension.topology import BallDef
 
 __all__ = ["SuspensionModel", "MakeSuspensionModel"]
 
 
 class SuspensionModel:
-    """A suspension plant ready for the kinematic analyses.
+    """A suspension plant ready for the kinematic analyses (its loop
+    closures and design pose: drake_susp.kinematics.assembly).
 
     Attributes: ``spec`` (SuspensionSpec, SI/ISO), ``plant`` (finalized
     MultibodyPlant), ``context``, ``balls`` (loop closures), ``guided``
@@ -44,43 +40,15 @@ class SuspensionModel:
         if spec.steerable:
             rack = plant.GetJointByName("steering_rack_slider")
             self.rack_index, self.rack_q_index = rack.velocity_start(), rack.position_start()
-        self._assembled = self._assembled_key = None
+        self._assembled = None      # (options key, (q, report)) of kinematics.AssembleModel
 
     @property
     def n_locked(self):
         return 0 if self.rack_index is None else 1
 
-    def lock_drivers(self):
-        """Drivers that hold the steering rack."""
-        if self.rack_index is None:
-            return []
-        return [Driver("steering_rack", "joint", index=self.rack_index,
-                       q_index=self.rack_q_index)]
-
-    def MakeClosure(self, drivers):
-        """A LoopClosure on this model's context with ``drivers`` followed by
-        the steering lock."""
-        return LoopClosure(self.plant, self.context, self.balls,
-                           list(drivers) + self.lock_drivers(), GROUND)
-
-    def Assemble(self, options=SolveOptions()):
-        """Assemble the design pose once; returns (q, AssemblyReport)."""
-        key = dataclasses.astuple(options)
-        if self._assembled is None or self._assembled_key != key:
-            closure = self.MakeClosure([])
-            q, report = AssembleDesign(closure, self.q_design, self.n_locked, options)
-            if report.mobility != self.spec.mobility:
-                raise AssemblyError(
-                    f"{self.spec.source_file}: field 'mobility': the links leave "
-                    f"{report.mobility} degree(s) of freedom (constraint rank "
-                    f"{report.constraint_rank} of {self.plant.num_velocities()} velocities, "
-                    f"{self.n_locked} locked) but the file declares {self.spec.mobility}")
-            self._assembled, self._assembled_key = (q, report), key
-        q, report = self._assembled
-        return q.copy(), report
-
-    def describe(self):
-        """Bodies, joints, constraints and DOF as a JSON-ready dict."""
+    def structure(self):
+        """Bodies, joints and constraints of the plant as a JSON-ready dict
+        (the DOF count is kinematics: drake_susp.kinematics.describe)."""
         plant = self.plant
         joints = []
         for index in range(plant.num_joints()):
@@ -92,17 +60,12 @@ class SuspensionModel:
         for index in range(1, plant.num_bodies()):
             b = plant.get_body(BodyIndex(index))
             bodies.append({"name": b.name(), "mass_kg": b.default_mass()})
-        _, report = self.Assemble()
         return {"bodies": bodies, "joints": joints,
                 "constraints": [{"name": c.name, "link": c.link, "type": "ball",
                                  "body_A": c.body_A, "body_B": c.body_B}
                                 for c in self.balls],
                 "num_positions": plant.num_positions(),
-                "num_velocities": plant.num_velocities(),
-                "dof": report.mobility, "declared_mobility": self.spec.mobility,
-                "constraint_rank": report.constraint_rank,
-                "design_residual_m": report.design_residual_m,
-                "assembled_residual_m": report.residual_m}
+                "num_velocities": plant.num_velocities()}
 
 
 def MakeSuspensionModel(model, time_step=1e-3):

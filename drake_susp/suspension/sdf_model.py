@@ -23,13 +23,12 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 from pydrake.multibody.tree import BodyIndex
 
-from drake_susp.kinematics.closure import LoopClosure
 from drake_susp.core.errors import SuspensionDataError, UsageError, drake_model_errors
 from drake_susp.suspension.loader import load_suspension, shipped_models
 from drake_susp.suspension.model import SuspensionModel
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.spec import SuspensionSpec
-from drake_susp.suspension.topology import GROUND, BallDef, MakeTopology, SpringDamperDef
+from drake_susp.suspension.topology import BallDef, MakeTopology, SpringDamperDef
 
 __all__ = ["LoadSdfSuspensionModel", "read_sdf_constraints", "SdfSuspensionModel"]
 
@@ -88,24 +87,11 @@ def _vector(path, where, text):
     return v
 
 
-class _QuaternionLoopClosure(LoopClosure):
-    """LoopClosure whose step renormalises the quaternions of free bodies
-    (``quaternions``: list of position slices)."""
-
-    def __init__(self, *args, quaternions=(), **kwargs):
-        super().__init__(*args, **kwargs)
-        self.quaternions = list(quaternions)
-
-    def step(self, q, dv):
-        q = super().step(q, dv)
-        for s in self.quaternions:
-            q[s] /= np.linalg.norm(q[s])
-        return q
-
-
 class SdfSuspensionModel(SuspensionModel):
     """SuspensionModel on a parsed SDFormat plant (``route`` 'sdf');
-    ``sdf_path`` is the file it came from."""
+    ``sdf_path`` is the file it came from; ``quaternion_slices`` the
+    position slices of quaternion floating bodies (the closure of
+    drake_susp.kinematics.assembly renormalises them)."""
 
     def __init__(self, *args, sdf_path=None, **kwargs):
         super().__init__(*args, **kwargs)
@@ -117,13 +103,6 @@ class SdfSuspensionModel(SuspensionModel):
             if body.is_floating_base_body() and body.has_quaternion_dofs():
                 start = body.floating_positions_start()
                 self.quaternion_slices.append(slice(start, start + 4))
-
-    def MakeClosure(self, drivers):
-        """As :meth:`SuspensionModel.MakeClosure`, with quaternion
-        renormalisation after each Newton step."""
-        return _QuaternionLoopClosure(self.plant, self.context, self.balls,
-                                      list(drivers) + self.lock_drivers(), GROUND,
-                                      quaternions=self.quaternion_slices)
 
 
 def LoadSdfSuspensionModel(model, sdf_path=None, time_step=1e-3):

@@ -11,6 +11,7 @@ from drake_susp.core.errors import AssemblyError, SuspensionDataError
 from drake_susp.suspension.loader import load_suspension, resolve_model_path
 from drake_susp.suspension.model import MakeSuspensionModel
 from drake_susp.kinematics.sweep import RunKinematicSweep
+from drake_susp.kinematics.assembly import AssembleModel
 
 BAD_CASES = ["unknown_top", "unknown_nested", "missing_point", "deleted_point", "inch",
              "zero_length", "negative_mass", "negative_carrier_mass", "bad_axes",
@@ -78,7 +79,7 @@ def test_inconsistent_strut_does_not_assemble_silently(variant_yaml):
     path = variant_yaml("strut_off_axis")
     with pytest.raises((AssemblyError, SuspensionDataError)) as info:
         model = MakeSuspensionModel(str(path))
-        model.Assemble()
+        AssembleModel(model)
         RunKinematicSweep(model, np.array([0.0, 0.01]))
     err = info.value
     msg = str(err)
@@ -93,7 +94,7 @@ def test_inconsistent_strut_does_not_assemble_silently(variant_yaml):
 def test_shipped_macpherson_needs_only_a_rounding_correction(models):
     """Contrast to the case above: the shipped hardpoints miss by ~1.8e-7 m
     (the paper's rounding) and assemble."""
-    _, report = models["macpherson_405"].Assemble()
+    _, report = AssembleModel(models["macpherson_405"])
     assert 1e-8 < report.design_residual_m < 1e-6
     assert report.residual_m < 1e-12
 

@@ -9,6 +9,7 @@ from drake_susp import MakeSuspensionModel, RunKinematicSweep, SuspensionDataErr
 from drake_susp.cli.main import main
 from drake_susp.core.errors import AssemblyError
 from drake_susp.kinematics.position import SolveOptions
+from drake_susp.kinematics.assembly import AssembleModel, MakeClosure
 from conftest import _shipped_raw as _raw, _write_yaml as _write
 
 
@@ -45,10 +46,10 @@ def test_kingpin_upper_point_on_the_carrier_moves_with_it(tmp_path):
 
 def test_assembly_honours_the_options_of_each_call():
     model = MakeSuspensionModel("macpherson_405")
-    model.Assemble()                                   # default tolerance accepts 1.7e-7 m
+    AssembleModel(model)                               # default tolerance accepts 1.7e-7 m
     with pytest.raises(AssemblyError, match="misses"):
-        model.Assemble(SolveOptions(design_tolerance=1e-9))
-    q, report = model.Assemble()
+        AssembleModel(model, SolveOptions(design_tolerance=1e-9))
+    q, report = AssembleModel(model)
     assert report.design_residual_m < 1e-6
 
 
@@ -107,10 +108,10 @@ def test_multilink_steer_axis_from_finite_differences():
     from drake_susp.kinematics.sweep import SpringLengthRow
 
     model = MakeSuspensionModel("five_link")
-    q0, _ = model.Assemble()
-    closure = model.MakeClosure([])
+    q0, _ = AssembleModel(model)
+    closure = MakeClosure(model, [])
     row = SpringLengthRow(model, closure.kin)
-    closure = model.MakeClosure([row.driver()])
+    closure = MakeClosure(model, [row.driver()])
     closure.set_positions(q0)
     r0, _ = closure.evaluate()
     L0 = r0[closure.n_constraints]

@@ -16,6 +16,7 @@ import pytest
 from drake_susp.core.errors import AssemblyError
 from drake_susp.suspension.model import MakeSuspensionModel
 from drake_susp.kinematics.sweep import RunKinematicSweep
+from drake_susp.kinematics.assembly import AssembleModel, MakeClosure
 
 DECLARED = {"macpherson_405": 1, "five_link": 1, "five_link_lamat_variant": 1,
             "axle_2s1c": 2}
@@ -39,7 +40,7 @@ def test_sweep_converges_everywhere(sweeps, models, geo, name, mode):
     worst = max(np.abs(geo.ball_residuals(model, ctx, q)).max() for q in res.q)
     assert worst <= CLOSURE_TOL_M
     # the prescribed input is really met, measured from the plant poses
-    q0, _ = model.Assemble()
+    q0, _ = AssembleModel(model)
     spec = model.spec
     if mode == "roll":
         R = np.array([geo.body_pose(model, ctx, q, model.guided)[:3, :3] for q in res.q])
@@ -120,7 +121,7 @@ def test_mobility_from_constraint_jacobian_rank(models, sweeps, geo, name):
     """n_q - rank(J_c) - (locked rack) equals the declared mobility at the
     design pose and at the ends of the sweep; the package's own count too."""
     model = models[name]
-    q0, report = model.Assemble()
+    q0, report = AssembleModel(model)
     mode = "opposite" if name == "axle_2s1c" else "parallel"
     res = sweeps(name, mode)
     for q in (q0, res.q[0], res.q[-1]):
@@ -137,8 +138,8 @@ def test_counted_mobility_of_wrong_topologies(variant_yaml, geo, kind, expected)
     a sixth rod is a structure (0 DOF).  Both the independent count and the
     package's AssembleDesign must see it."""
     model = MakeSuspensionModel(str(variant_yaml(kind)))
-    # model.Assemble() refuses the mismatch (tested below); count directly.
-    q0, report = AssembleDesign(model.MakeClosure([]), model.q_design, model.n_locked)
+    # AssembleModel(model) refuses the mismatch (tested below); count directly.
+    q0, report = AssembleDesign(MakeClosure(model, []), model.q_design, model.n_locked)
     mobility, _ = geo.count_mobility(geo.constraint_jacobian(model, q0))
     assert mobility == expected
     assert report.mobility == expected

@@ -1,9 +1,11 @@
-"""A JSON-ready description of a suspension model: plant structure, DOF,
+"""A JSON-ready description of a suspension model: plant structure, DOF
+(the rank of the loop-closure Jacobian at the assembled design pose),
 hardpoints in the file's units and axes and in ISO SI, links, parameters."""
 
 import numpy as np
 
 from drake_susp.core.geometry import rs_arm_frame
+from drake_susp.kinematics.assembly import AssembleModel
 
 __all__ = ["describe_model"]
 
@@ -26,7 +28,12 @@ def describe_model(model):
            "description": spec.description, "citation": spec.citation,
            "choices": spec.choices, "units": spec.units, "axes": spec.axes,
            "route": model.route}
-    out.update(model.describe())
+    out.update(model.structure())
+    _, report = AssembleModel(model)
+    out.update({"dof": report.mobility, "declared_mobility": spec.mobility,
+                "constraint_rank": report.constraint_rank,
+                "design_residual_m": report.design_residual_m,
+                "assembled_residual_m": report.residual_m})
     out["hardpoints"] = {
         name: {f"file_{spec.units['length']}": spec.hardpoints_source[name].tolist(),
                "iso_m": spec.hardpoints[name].tolist()}
