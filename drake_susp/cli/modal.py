@@ -11,9 +11,9 @@ extensions are checked first (--report .md, --json .json, --plot/--frf .png,
 .svg, .pdf, .jpg); all outputs are computed, staged to temporary files and
 renamed into place together only if every one was written, so bad input or
 an unwritable path leaves no partial output and existing files untouched.
-Bad input raises SuspensionDataError / ValueError (OSError for paths), which
-the top-level CLI turns into one line on stderr and exit status 2 (``main``
-here does the same when run on its own).
+Bad options raise UsageError, bad data files SuspensionDataError (OSError
+for paths), which the top-level CLI turns into one line on stderr and exit
+status 2 (``main`` here does the same when run on its own).
 """
 
 import argparse
@@ -21,7 +21,7 @@ import json
 import sys
 from pathlib import Path
 
-from drake_susp.core.errors import SuspensionDataError, run_reporting_errors
+from drake_susp.core.errors import UsageError, run_reporting_errors
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
 
 __all__ = ["add_parser", "add_modal_parser", "run_modal", "main"]
@@ -63,8 +63,7 @@ def _check_arguments(args):
     for opt, allowed in _SUFFIXES.items():
         check_suffix(getattr(args, opt, None), allowed, f"--{opt}")
     if not args.speed > 0 or args.speed == float("inf"):
-        raise SuspensionDataError("command line", "--speed",
-                                  f"must be a finite speed > 0 m/s, got {args.speed}")
+        raise UsageError(f"--speed: must be a finite speed > 0 m/s, got {args.speed}")
 
 
 def _ride(result, args):
@@ -84,12 +83,12 @@ def run_modal(args):
 
     _check_arguments(args)
     if args.compare and args.model:
-        raise SuspensionDataError("command line", "model", "give MODEL or --compare, not both")
+        raise UsageError("give MODEL or --compare, not both")
     if not args.compare and not args.model:
-        raise SuspensionDataError("command line", "model", "a MODEL or --compare is required")
+        raise UsageError("a MODEL or --compare is required")
     if args.compare:
         if args.plot or args.frf:
-            raise SuspensionDataError("command line", "--plot/--frf", "not with --compare")
+            raise UsageError("--plot/--frf: not with --compare")
         results = [ComputeModes(m) for m in args.compare]
         rides = [_ride(r, args) for r in results]
         text = compare_markdown(results, rides)
