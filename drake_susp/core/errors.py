@@ -84,13 +84,16 @@ def run_reporting_errors(prog, func, *args):
     diverging simulation) or a file-system ``OSError`` prints one line
     ``prog: error: message`` on stderr, no traceback, and returns 2.
     Anything else is a bug in drake-susp: its traceback is printed, then a
-    line saying so, and the status is 1."""
+    line saying so, and the status is 1.  Ctrl-C returns 130 (128 + SIGINT)."""
     try:
         return func(*args) or 0
     except (DrakeSuspError, OSError) as exc:
         # One line: Drake's own messages can span several.
         print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
     except Exception:
         traceback.print_exc()
         print(f"{prog}: internal error: this is a bug in drake-susp, please report it "

@@ -41,6 +41,11 @@ def test_other_errors_are_bugs_exit_1_with_traceback(capsys, exc):
     assert "internal error" in err and "bug" in err
 
 
+def test_interrupt_is_status_130(capsys):
+    assert run_reporting_errors("prog", _raiser(KeyboardInterrupt())) == 130
+    assert capsys.readouterr().err == "prog: interrupted\n"
+
+
 def test_return_value_is_the_exit_status():
     assert run_reporting_errors("prog", lambda: None) == 0
     assert run_reporting_errors("prog", lambda a: a, 3) == 3
