@@ -72,3 +72,12 @@ def test_readme_import_line():
     from drake_susp.kinematics.motion import RunMotionAnalysis as direct
     assert RunMotionAnalysis is direct
     assert callable(MakeSuspensionModel) and callable(RunKinematicSweep)
+
+
+def test_building_the_parser_imports_no_analysis():
+    """`drake-susp --help` and argument errors cost no Drake, scipy or matplotlib."""
+    r = subprocess.run([sys.executable, "-c", "import sys; from drake_susp.cli.main import "
+                        "_parser; _parser(); print(sorted(m for m in sys.modules "
+                        "if m.split('.')[0] in ('pydrake', 'scipy', 'matplotlib', 'yaml')))"],
+                       capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "[]"
