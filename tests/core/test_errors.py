@@ -97,3 +97,21 @@ def test_unparsable_sdf_is_a_data_error_naming_the_sdf(tmp_path):
     with pytest.raises(SuspensionDataError) as info:
         LoadSdfSuspensionModel("five_link", sdf_path=path)
     assert info.value.source == str(path)
+
+
+def test_vehicle_file_drake_rejects_is_exit_2_naming_the_file(tmp_path):
+    """A body yaw inertia above the sum of the other two (5000 > 430 + 1800
+    kg*m^2) passes the parameter checks but not Drake's physical-validity
+    check: one line naming the file, exit 2, no traceback."""
+    import shutil
+    from drake_susp.vehicle.params import DATA_DIR
+    shutil.copy(DATA_DIR / "kunchev_base.yaml", tmp_path / "kunchev_base.yaml")
+    text = (DATA_DIR / "kunchev_fig1.yaml").read_text()
+    path = tmp_path / "bad_yaw.yaml"
+    path.write_text(text.replace("parameters:\n", "parameters:\n  J0z: 5000.0\n", 1))
+    r = subprocess.run([sys.executable, "-m", "drake_susp.cli.main", "modal", str(path),
+                        "--no-ride"], capture_output=True, text=True)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"drake-susp: error: {path}: ")
+    assert "PhysicallyValid" in r.stderr and "Traceback" not in r.stderr
+    assert r.stderr.count("\n") == 1
