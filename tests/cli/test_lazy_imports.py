@@ -55,7 +55,8 @@ def test_package_root_imports_no_drake():
     assert r.stdout.split() == ["False", "False"]
 
 
-@pytest.mark.parametrize("package", ["drake_susp", "drake_susp.vehicle", "drake_susp.ride"])
+@pytest.mark.parametrize("package", ["drake_susp", "drake_susp.suspension", "drake_susp.kinematics",
+                                     "drake_susp.vehicle", "drake_susp.ride", "drake_susp.viz"])
 def test_every_public_name_resolves(package):
     mod = importlib.import_module(package)
     for name in mod.__all__:
