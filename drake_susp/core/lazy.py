@@ -3,6 +3,13 @@
 A package lists which submodule provides each public name; the submodule is
 imported the first time one of its names is used, so ``import drake_susp``
 (and every subcommand of the CLI) pays only for what it touches.
+
+Kept hand-written (30 lines) rather than depending on ``lazy_loader``
+(SPEC 1, same ``attach`` shape, 0.3 ms to import): one more runtime
+dependency for this alone is not worth it, and ``tests/test_layering.py``
+reads these tables to check the arrows.  Swapping in
+``lazy_loader.attach(__name__, submod_attrs=...)`` is a one-line change per
+``__init__``.
 """
 
 import importlib
