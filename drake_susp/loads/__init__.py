@@ -1,17 +1,15 @@
 """Inverse dynamics and joint loads: reaction wrenches at every joint and
 loop constraint along a prescribed motion or in static load cases, the
 road force (with the work-energy and virtual-work checks), rod forces.
-See docs/loads.md for frames and signs."""
+See docs/loads.md for frames and signs.  Public names are imported on
+first use."""
 
-from drake_susp.loads.inverse_dynamics import (DRIVES, CheckConstraintSet, ComputeJointLoads,
-                                               JointLoadsResult, Reaction,
-                                               RedundantConstraintError, reaction_columns)
-from drake_susp.loads.energy import virtual_work_road_force, work_energy_road_force
-from drake_susp.loads.fallah import FALLAH_JOINTS, fallah_aliases, fallah_columns, is_macpherson
-from drake_susp.loads.cases import STANDARD_CASES, ComputeLoadCases, LoadCaseResult
+from drake_susp.core.lazy import lazy_exports
 
-__all__ = ["ComputeJointLoads", "CheckConstraintSet", "JointLoadsResult", "Reaction",
-           "RedundantConstraintError", "DRIVES", "reaction_columns",
-           "work_energy_road_force", "virtual_work_road_force",
-           "fallah_columns", "fallah_aliases", "is_macpherson", "FALLAH_JOINTS",
-           "ComputeLoadCases", "LoadCaseResult", "STANDARD_CASES"]
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    ".inverse_dynamics": ["ComputeJointLoads", "CheckConstraintSet", "JointLoadsResult",
+                          "Reaction", "RedundantConstraintError", "DRIVES", "reaction_columns"],
+    ".energy": ["work_energy_road_force", "virtual_work_road_force"],
+    ".fallah": ["fallah_columns", "fallah_aliases", "is_macpherson", "FALLAH_JOINTS"],
+    ".cases": ["ComputeLoadCases", "LoadCaseResult", "STANDARD_CASES"],
+})

@@ -22,6 +22,7 @@ import numpy as np
 from pydrake.multibody.tree import MultibodyForces
 
 from drake_susp.core.errors import SuspensionDataError, UsageError
+from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.loads import wrenches as wr
 from drake_susp.loads.inverse_dynamics import JointLoadsResult, LoadSolver
@@ -109,7 +110,7 @@ def ComputeLoadCases(model, cases=STANDARD_CASES, options=SolveOptions()):
     s = LoadSolver(model, "contact_patch", options)
     s.check_design()
     plant, ctx = s.plant, s.ctx
-    q0, _ = model.Assemble(options)
+    q0, _ = AssembleModel(model, options)
     N, nv = len(names), s.nv
     zeros = np.zeros((N, nv))
     kin, J = wr.SampleKinematics.gather(plant, ctx, s.bodies, np.tile(q0, (N, 1)), zeros, zeros)

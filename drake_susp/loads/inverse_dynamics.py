@@ -26,6 +26,7 @@ from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
 
 from drake_susp.core.errors import SingularConfigurationError, UsageError
 from drake_susp.core.linalg import lu_factor, lu_rcond, lu_solve
+from drake_susp.kinematics.assembly import AssembleModel, MakeClosure
 from drake_susp.kinematics.metrics import contact_point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.loads import wrenches as wr
@@ -143,7 +144,7 @@ class LoadSolver:
         self.model, self.drive, self.options = model, drive, options
         plant = self.plant = model.plant
         self.ctx = model.context
-        self.closure = model.MakeClosure([])
+        self.closure = MakeClosure(model)
         self.table = wr.BodyTable.of(plant)
         self.bodies = wr.sample_bodies(plant)
         self.lines = wr.line_forces(plant)
@@ -246,7 +247,7 @@ class LoadSolver:
     def check_design(self):
         """Refuse a redundant or singular constraint set at the assembled
         design pose (before any kinematics is run)."""
-        q0, _ = self.model.Assemble(self.options)
+        q0, _ = AssembleModel(self.model, self.options)
         zeros = np.zeros((1, self.nv))
         kin, J = wr.SampleKinematics.gather(self.plant, self.ctx, self.bodies, q0[None], zeros,
                                             zeros)

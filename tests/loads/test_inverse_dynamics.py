@@ -8,6 +8,7 @@ import pytest
 from pydrake.multibody.tree import (ForceElementIndex, JacobianWrtVariable, JointIndex,
                                     LinearSpringDamper)
 
+from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.motion import RunMotionAnalysis, sinusoidal_travel
 from drake_susp.loads import (ComputeJointLoads, fallah_columns, virtual_work_road_force,
                               work_energy_road_force)
@@ -237,7 +238,7 @@ def test_singular_square_system_is_refused_with_names():
     from drake_susp.loads import wrenches as wr
     model = MakeSuspensionModel("macpherson_405")
     s = LoadSolver(model)
-    q0, _ = model.Assemble()
+    q0, _ = AssembleModel(model)
     zeros = np.zeros((1, s.nv))
     kin, J = wr.SampleKinematics.gather(model.plant, model.context, s.bodies, q0[None], zeros,
                                         zeros)

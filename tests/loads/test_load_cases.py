@@ -6,6 +6,7 @@ import pytest
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_susp.core.errors import SuspensionDataError
+from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.motion import RunMotionAnalysis
 from drake_susp.kinematics.sweep import RunKinematicSweep
 from drake_susp.loads.cases import G0, ComputeLoadCases
@@ -34,7 +35,7 @@ def test_five_link_rods_as_an_independent_truss():
     res = ComputeLoadCases(model, {"pure": (0.0, 0.0, 1.0)})
     L = res.loads
     plant, ctx = model.plant, model.context
-    q0, _ = model.Assemble()
+    q0, _ = AssembleModel(model)
     plant.SetPositions(ctx, q0)
     F = res.contact_force_N[0, 0]
     C = L.drive_point_m[0, 0]
