@@ -29,7 +29,9 @@ _SOURCE = "road profile"
 #: the left wheel passes an 80 mm bump, the right wheel stays on flat road.
 ALEXANDRU_BUMP_HEIGHT_M = 0.080
 
-_BUMP_SHAPES = ("cosine", "half_sine")
+_BUMP_SHAPES = ("cosine", "haversine", "half_sine", "trapezoid")
+#: Fraction of a trapezoid bump's length taken by each of its two ramps.
+TRAPEZOID_RAMP_FRACTION = 0.25
 
 
 @dataclass(frozen=True)
@@ -37,8 +39,11 @@ class BumpProfile:
     """Isolated bump of ``height`` [m] over [x_start, x_start + length] [m], flat elsewhere.
 
     Shapes, with xi = (x - x_start)/length in [0, 1]:
-        "cosine":    h = height/2·(1 - cos(2*pi*xi))  (slope continuous, C1)
-        "half_sine": h = height·sin(pi*xi)            (slope jumps at the ends)
+        "cosine":    h = height/2·(1 - cos(2*pi*xi))  (slope continuous, C1);
+        "haversine": the same curve, height·sin^2(pi*xi) (the name some tools use);
+        "half_sine": h = height·sin(pi*xi)            (slope jumps at the ends);
+        "trapezoid": linear ramps over the first and last quarter of the
+                     length, flat top in between (slope jumps at the corners).
     Callable on x [m] (any shape); ``slope(x)`` gives dh/dx [-].
     """
 
@@ -53,8 +58,11 @@ class BumpProfile:
 
     def __call__(self, x):
         xi, on = self._xi(x)
-        if self.shape == "cosine":
+        if self.shape in ("cosine", "haversine"):
             h = 0.5 * self.height * (1.0 - np.cos(2.0 * np.pi * xi))
+        elif self.shape == "trapezoid":
+            r = TRAPEZOID_RAMP_FRACTION
+            h = self.height * np.clip(np.minimum(xi, 1.0 - xi) / r, 0.0, 1.0)
         else:
             h = self.height * np.sin(np.pi * xi)
         return np.where(on, h, 0.0)
@@ -62,11 +70,23 @@ class BumpProfile:
     def slope(self, x):
         """dh/dx [-] at x [m] (0 off the bump; the interior value at the ends)."""
         xi, on = self._xi(x)
-        if self.shape == "cosine":
+        if self.shape in ("cosine", "haversine"):
             d = np.pi * self.height / self.length * np.sin(2.0 * np.pi * xi)
+        elif self.shape == "trapezoid":
+            r = TRAPEZOID_RAMP_FRACTION
+            g = self.height / (r * self.length)
+            d = np.where(xi < r, g, np.where(xi > 1.0 - r, -g, 0.0))
         else:
             d = np.pi * self.height / self.length * np.cos(np.pi * xi)
         return np.where(on, d, 0.0)
+
+    def breaks(self):
+        """Road coordinates [m] where the slope may jump (segment ends for splines)."""
+        xs = [self.x_start, self.x_start + self.length]
+        if self.shape == "trapezoid":
+            r = TRAPEZOID_RAMP_FRACTION * self.length
+            xs[1:1] = [self.x_start + r, self.x_start + self.length - r]
+        return xs
 
 
 def bump_profile(height=ALEXANDRU_BUMP_HEIGHT_M, length=0.5, x_start=5.0, shape="cosine"):
@@ -81,7 +101,7 @@ def bump_profile(height=ALEXANDRU_BUMP_HEIGHT_M, length=0.5, x_start=5.0, shape=
         height: bump height [m] (negative for a pothole).
         length: bump length along the road [m] (> 0).
         x_start: road coordinate where the bump starts [m].
-        shape: "cosine" or "half_sine".
+        shape: "cosine" (= "haversine"), "half_sine" or "trapezoid".
     """
     if shape not in _BUMP_SHAPES:
         raise SuspensionDataError(

@@ -1,0 +1,250 @@
+"""The one tyre model of drake-susp: a thin disc on a flat road with a
+radial spring-damper that lifts off.
+
+Geometry (world frame W, ISO 8855, z up; the road is locally flat at
+height z_r with normal +z):
+  * wheel centre Wo at p_WWo, unit spin axis a (world);
+  * the disc's lowest point P = Wo + R_u·d, d = unit((a·z)a - z), the
+    downward direction in the wheel plane (R_u: unloaded radius);
+  * radial deflection delta = z_r - P_z (> 0: tyre compressed);
+  * contact point C = P + delta·z, on the road directly above P.
+C is a geometric point, not a material point of the wheel carrier: when
+the carrier rotates about an axis parallel to the spin axis (a trailing
+arm) C stays below the wheel centre; when it cambers (a transverse arm) C
+moves sideways with the disc.
+
+Force: F = k·delta + c·deltadot along +z at C, with deltadot = zdot_r -
+v_Cz (v_C: velocity of the carrier's material point at C); F = 0 when
+delta < 0 (lifted off) and never negative (no pull).
+
+Scalar-generic (float or AutoDiffXd), so the vehicle plants use the same
+code in simulation and in their exact linearisation.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform_
+from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
+from pydrake.systems.scalar_conversion import TemplateSystem
+
+from drake_susp.core.errors import UsageError
+
+__all__ = [
+    "TyreParams",
+    "TyreWheel",
+    "TyreContact",
+    "thin_disc_contact",
+    "tyre_radial_force",
+    "tyre_wrench",
+    "TyreForceSystem",
+    "TyreForceSystem_",
+]
+
+_Z = np.array([0.0, 0.0, 1.0])
+
+
+@dataclass(frozen=True)
+class TyreParams:
+    """Radial tyre parameters.
+
+    Attributes:
+        radial_stiffness_N_per_m: k > 0 [N/m].
+        radial_damping_Ns_per_m: c >= 0 [N*s/m].
+        unloaded_radius_m: R_u > 0 [m] (the loaded radius is R_u - F/k).
+    """
+
+    radial_stiffness_N_per_m: float
+    radial_damping_Ns_per_m: float
+    unloaded_radius_m: float
+
+    def __post_init__(self):
+        k, c, r = (self.radial_stiffness_N_per_m, self.radial_damping_Ns_per_m,
+                   self.unloaded_radius_m)
+        if not (np.isfinite(k) and k > 0):
+            raise UsageError(f"tyre: radial_stiffness_N_per_m must be > 0, got {k}")
+        if not (np.isfinite(c) and c >= 0):
+            raise UsageError(f"tyre: radial_damping_Ns_per_m must be >= 0, got {c}")
+        if not (np.isfinite(r) and r > 0):
+            raise UsageError(f"tyre: unloaded_radius_m must be > 0, got {r}")
+
+
+@dataclass(frozen=True)
+class TyreWheel:
+    """A tyre on one body of a MultibodyPlant.
+
+    Attributes:
+        body_index: index (int) of the body carrying the wheel (a wheel, an
+            arm or an axle).
+        p_BWo_B: wheel centre in the body frame B [m].
+        spin_axis_B: spin axis in B (normalised here) [-].
+        params: TyreParams.
+        name: label (log columns).
+    """
+
+    body_index: int
+    p_BWo_B: tuple
+    spin_axis_B: tuple
+    params: TyreParams
+    name: str = "wheel"
+
+
+@dataclass
+class TyreContact:
+    """Thin-disc contact geometry (world frame).
+
+    Attributes:
+        p_WP: lowest point of the disc [m].
+        p_WC: contact point on the road above P [m].
+        deflection_m: z_r - P_z [m] (> 0 in contact).
+    """
+
+    p_WP: np.ndarray
+    p_WC: np.ndarray
+    deflection_m: object
+
+
+def _value(x):
+    return x.value() if hasattr(x, "value") else float(x)
+
+
+def thin_disc_contact(p_WWo, spin_axis_W, road_z, unloaded_radius_m):
+    """Thin-disc contact of a wheel centred at p_WWo [m] with unit spin axis
+    ``spin_axis_W`` on a flat road at height road_z [m]; see the module
+    docstring. Works on floats or AutoDiffXd. Raises UsageError for a
+    vertical spin axis (the disc lies flat: no lowest point)."""
+    a = np.asarray(spin_axis_W)
+    c = a[2]
+    d = c * a - _Z
+    n2 = d @ d
+    if _value(n2) < 1e-12:
+        raise UsageError("tyre: the spin axis is vertical; the thin disc has no lowest point")
+    p_WP = np.asarray(p_WWo) + (unloaded_radius_m / n2 ** 0.5) * d
+    delta = road_z - p_WP[2]
+    return TyreContact(p_WP, p_WP + delta * _Z, delta)
+
+
+def tyre_radial_force(deflection_m, deflection_rate_mps, params):
+    """Radial force F [N] >= 0: k·delta + c·deltadot in contact (delta >= 0),
+    0 when lifted off; a negative sum (fast rebound) is clipped to 0."""
+    if _value(deflection_m) < 0.0:
+        return 0.0 * deflection_m
+    f = params.radial_stiffness_N_per_m * deflection_m \
+        + params.radial_damping_Ns_per_m * deflection_rate_mps
+    return f if _value(f) >= 0.0 else 0.0 * f
+
+
+def tyre_wrench(wheel, X_WB, V_WB, road_z, road_zdot):
+    """(p_BC_B [m], F [N], in_contact) of ``wheel`` with body pose X_WB and
+    spatial velocity V_WB (world frame): the force is F·z applied to the
+    body at its point coincident with the contact point C."""
+    R = X_WB.rotation().matrix()
+    p_WBo = X_WB.translation()
+    p_WWo = p_WBo + R @ np.asarray(wheel.p_BWo_B, float)
+    a_B = np.asarray(wheel.spin_axis_B, float)
+    a_W = R @ (a_B / np.linalg.norm(a_B))
+    contact = thin_disc_contact(p_WWo, a_W, road_z, wheel.params.unloaded_radius_m)
+    p_BoC_W = contact.p_WC - p_WBo
+    w, v = V_WB.rotational(), V_WB.translational()
+    v_Cz = v[2] + w[0] * p_BoC_W[1] - w[1] * p_BoC_W[0]
+    delta = contact.deflection_m
+    force = tyre_radial_force(delta, road_zdot - v_Cz, wheel.params)
+    return R.T @ p_BoC_W, force, _value(delta) >= 0.0
+
+
+@TemplateSystem.define("TyreForceSystem_")
+def TyreForceSystem_(T):
+
+    class Impl(LeafSystem_[T]):
+        """Thin-disc tyres on bodies of a MultibodyPlant (one or more wheels).
+
+        Input ports:
+            "body_poses": the plant's body_poses output (std::vector of
+                RigidTransform, world frame);
+            "body_spatial_velocities": the plant's body_spatial_velocities
+                output (world frame);
+            "road_z": road height under each wheel [m] (n_wheels);
+            "road_zdot": its rate [m/s] (n_wheels).
+        Output ports:
+            "spatial_forces": vector of ExternallyAppliedSpatialForce, one
+                per wheel (to the plant's applied_spatial_force input; join
+                several sources with ExternallyAppliedSpatialForceMultiplexer);
+            "contact_force_N": radial (vertical) tyre force F >= 0 [N];
+            "in_contact": 1.0 where the tyre touches the road, else 0.0.
+
+        Args:
+            wheels: a TyreWheel or a sequence of them.
+        """
+
+        def _construct(self, wheels, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            if isinstance(wheels, TyreWheel):
+                wheels = [wheels]
+            self._wheels = tuple(wheels)
+            n = len(self._wheels)
+            if n == 0:
+                raise UsageError("TyreForceSystem: no wheels")
+            self._poses = self.DeclareAbstractInputPort(
+                "body_poses", AbstractValue.Make([RigidTransform_[T]()]))
+            self._vels = self.DeclareAbstractInputPort(
+                "body_spatial_velocities", AbstractValue.Make([SpatialVelocity_[T]()]))
+            self._z = self.DeclareVectorInputPort("road_z", BasicVector_[T](n))
+            self._zdot = self.DeclareVectorInputPort("road_zdot", BasicVector_[T](n))
+            self._cache = self.DeclareCacheEntry(
+                "tyre_wrenches",
+                ValueProducer(allocate=AbstractValue.Make(object()).Clone,
+                              calc=self._CalcWrenches),
+                prerequisites_of_calc={self.all_input_ports_ticket()})
+            self.DeclareAbstractOutputPort(
+                "spatial_forces",
+                lambda: AbstractValue.Make([ExternallyAppliedSpatialForce_[T]()]),
+                self.CalcSpatialForces,
+                prerequisites_of_calc={self._cache.ticket()})
+            self.DeclareVectorOutputPort("contact_force_N", BasicVector_[T](n),
+                                         self.CalcContactForce,
+                                         prerequisites_of_calc={self._cache.ticket()})
+            self.DeclareVectorOutputPort("in_contact", BasicVector_[T](n), self.CalcInContact,
+                                         prerequisites_of_calc={self._cache.ticket()})
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._wheels, converter=converter)
+
+        @property
+        def wheels(self):
+            return self._wheels
+
+        def _CalcWrenches(self, context, value):
+            poses = self._poses.Eval(context)
+            vels = self._vels.Eval(context)
+            z = self._z.Eval(context)
+            zdot = self._zdot.Eval(context)
+            value.set_value([tyre_wrench(w, poses[w.body_index], vels[w.body_index], z[k],
+                                         zdot[k]) for k, w in enumerate(self._wheels)])
+
+        def CalcSpatialForces(self, context, output):
+            out = []
+            zero = np.zeros(3)
+            for w, (p_BC_B, force, _) in zip(self._wheels, self._cache.Eval(context)):
+                f = ExternallyAppliedSpatialForce_[T]()
+                f.body_index = BodyIndex(w.body_index)
+                f.p_BoBq_B = p_BC_B
+                f.F_Bq_W = SpatialForce_[T](zero * force, force * _Z)
+                out.append(f)
+            output.set_value(out)
+
+        def CalcContactForce(self, context, output):
+            output.SetFromVector([T(f) if isinstance(f, float) else f
+                                  for _, f, _ in self._cache.Eval(context)])
+
+        def CalcInContact(self, context, output):
+            output.SetFromVector([T(1.0) if c else T(0.0) for _, _, c in self._cache.Eval(context)])
+
+    return Impl
+
+
+#: The double-valued system (TyreForceSystem_[AutoDiffXd] for autodiff).
+TyreForceSystem = TyreForceSystem_[None]
