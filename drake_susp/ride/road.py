@@ -393,7 +393,9 @@ def _csv_track(spec):
         raise UsageError(f"road csv {spec.path}: field 'x_m': need >= 2 strictly "
                          "increasing rows with finite heights")
     p = PchipInterpolator(x, z)
-    return _Hermite(x, z, p.derivative()(x), float(np.min(np.diff(x))))
+    track = _Hermite(x, z, p.derivative()(x), float(np.min(np.diff(x))))
+    track.breaks = tuple(x)           # the table's nodes fall on the time grid
+    return track
 
 
 def MakeRoadProfile(spec, side="left", speed_mps=None, x_range=(0.0, 100.0), rng=None):
@@ -479,7 +481,7 @@ def SampleRoad(road, speed_mps, duration_s, wheel_x_offsets_m=(0.0,), tracks=("l
     x_lo = -float(np.max(offsets_eff))
     x_hi = v_eff * t_end
     rng = np.random.default_rng(spec.seed)
-    profiles = {side: MakeRoadProfile(spec, side, speed_mps, (x_lo, x_hi), rng)
+    profiles = {side: MakeRoadProfile(spec, side, v_eff, (x_lo, x_hi), rng)
                 for side in ("left", "right")}
     if v_eff == 0:
         t = np.array([0.0, t_end])
