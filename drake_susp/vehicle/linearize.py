@@ -30,6 +30,7 @@ from pydrake.systems.primitives import Linearize
 from drake_susp.core.errors import SuspensionDataError
 from drake_susp.vehicle.params import VehicleParameters, as_vehicle_parameters
 from drake_susp.vehicle.plants import (
+    AddTyreForces,
     MakeVehicleDiagram,
     MakeVehiclePlant,
     link_stiffness_matrix,
@@ -223,7 +224,8 @@ def CalcGeneralizedForceJacobians(vp, with_gradient=True):
     anti-roll bars at the design pose, and its exact derivatives.
 
     Returns (f, K, B) in Drake order: f [N, N*m] at q = v = 0 (the Coriolis
-    term vanishes at v = 0), K = -df/dq, B = -df/dv (AutoDiffXd).
+    term vanishes at v = 0), K = -df/dq, B = -df/dv (AutoDiffXd). The
+    thin-disc tyres (AddTyreForces, design road) are included.
     """
     plant = vp.plant
     n = plant.num_positions()
@@ -231,6 +233,7 @@ def CalcGeneralizedForceJacobians(vp, with_gradient=True):
         ctx = plant.CreateDefaultContext()
         forces = MultibodyForces(plant)
         plant.CalcForceElementsContribution(ctx, forces)
+        AddTyreForces(vp, plant, ctx, forces)
         tau_id = plant.CalcInverseDynamics(ctx, np.zeros(n), forces)
         return -np.asarray(tau_id), None, None
     plant_ad = plant.ToAutoDiffXd()
@@ -238,6 +241,7 @@ def CalcGeneralizedForceJacobians(vp, with_gradient=True):
     plant_ad.SetPositionsAndVelocities(ctx, InitializeAutoDiff(np.zeros(2 * n)))
     forces = MultibodyForces_[AutoDiffXd](plant_ad)
     plant_ad.CalcForceElementsContribution(ctx, forces)
+    AddTyreForces(vp, plant_ad, ctx, forces)
     vdot = np.array([AutoDiffXd(0.0)] * n)
     tau_id = plant_ad.CalcInverseDynamics(ctx, vdot, forces)  # = C v - f
     grad = ExtractGradient(tau_id)

@@ -29,10 +29,20 @@ Paper numbering of the corners: 1 front right, 2 front left, 3 rear right,
 4 rear left.
 
 Force elements:
-  * main springs + dampers, power unit mounts, seat supports, vertical tyres
-    and (Fig. 6) lateral tyres: drake LinearSpringDamper along a line that is
-    vertical (lateral) at the design pose; preloaded through its free length
-    so that the design pose is the static equilibrium under gravity;
+  * main springs + dampers, power unit mounts, seat supports and (Fig. 6)
+    lateral tyres: drake LinearSpringDamper along a line that is vertical
+    (lateral) at the design pose; preloaded through its free length so that
+    the design pose is the static equilibrium under gravity;
+  * vertical tyres: the thin-disc tyre of drake_susp.vehicle.tyre (the one
+    tyre model of every plant). The wheel centre sits R_k above the design
+    contact point on the arm (beam, wheel), the spin axis is the body's y
+    axis, and the unloaded radius is R_k + F0/c_gz (F0 the static tyre
+    load), so the contact point is the lowest point of the disc, not a
+    material point of the arm. The tyre forces enter the plant as
+    ExternallyAppliedSpatialForce from a TyreForceSystem in the Diagram
+    (MakeVehicleDiagram) and, for the exact linearisation, through
+    AddTyreForces (the same code on the AutoDiff plant). In the unstressed
+    (gravity-off) plant the tyre is bilateral, so K_elastic keeps c_gz;
   * rubber-metal bushings (Fig. 6): PrismaticSpring on the pivot joints;
   * anti-roll bars: the paper's massless equivalent spring, whose deflection
     is the difference of the vertical displacements, relative to the body, of
@@ -41,6 +51,10 @@ Force elements:
     tau = -c*g*g^T*q whose gradient g is computed from Drake point Jacobians
     at the design pose, added in a Diagram (MakeVehicleDiagram) through the
     plant's applied-generalized-force input.
+
+Before the thin-disc tyre, the vertical tyre was a LinearSpringDamper on a
+material point of the arm R_k below the wheel centre; on a trailing arm that
+gave a spurious geometric stiffness -F0·R_k (see docs/ride.md).
 """
 
 from dataclasses import dataclass, field
@@ -49,6 +63,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import (
+    BodyIndex,
     FixedOffsetFrame,
     JacobianWrtVariable,
     LinearSpringDamper,
@@ -62,6 +77,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain
 
 from drake_susp.core.errors import SuspensionDataError
+from drake_susp.vehicle.tyre import TyreForceSystem, TyreParams, TyreWheel, tyre_wrench
 from drake_susp.vehicle.params import (
     COORDINATES,
     VehicleParameters,
@@ -76,6 +92,7 @@ __all__ = [
     "MakeVehicleLayout",
     "MakeVehiclePlant",
     "MakeVehicleDiagram",
+    "AddTyreForces",
     "COORDINATES",
 ]
 
@@ -122,6 +139,7 @@ class SpringSpec:
     preloadable: bool = True
     wheel: str = ""                       # FR | FL | RR | RL (tyres)
     param: str = ""                       # parameter symbol of the stiffness
+    radius: float = 0.0                   # tyres: loaded radius R_k [m] (centre above p_b)
 
 
 @dataclass
@@ -195,12 +213,12 @@ def _chain(layout, parent, child, p_parent, dofs, child_spec):
     layout.bodies.append(child_spec)
 
 
-def _add_tyre(layout, v, body, p_contact, wheel, lateral=False):
+def _add_tyre(layout, v, body, p_contact, wheel, radius, lateral=False):
     zline = v["Lgz"]
     pw = layout.point(body, p_contact)
     layout.springs.append(SpringSpec(
         f"tyre_{wheel}", "tyre", WORLD, tuple(pw - zline * Z), body, tuple(p_contact),
-        v["cgz"], 0.0, wheel=wheel, param="cgz"))
+        v["cgz"], 0.0, wheel=wheel, param="cgz", radius=float(radius)))
     if lateral:
         side = 1.0 if wheel.endswith("L") else -1.0
         layout.springs.append(SpringSpec(
@@ -231,7 +249,7 @@ def _transverse_arm(layout, v, axle, side, index, bushings=False):
     layout.springs.append(SpringSpec(
         f"spring_{wheel}", "spring", "body", (x, s * (b + lc), -v["H"] + h), name,
         (0.0, s * lc, 0.0), v[f"cr{sfx}"], v[f"betar{sfx}"], param=f"cr{sfx}"))
-    _add_tyre(layout, v, name, (0.0, s * bk, -R), wheel, lateral=bushings)
+    _add_tyre(layout, v, name, (0.0, s * bk, -R), wheel, R, lateral=bushings)
     if bushings:
         for c in (f"z{index}", f"y{index}"):
             layout.joint_springs.append(JointSpringSpec(
@@ -252,7 +270,7 @@ def _trailing_arm(layout, v, side, index):
         f"spring_{wheel}", "spring", "body",
         (-v["Lb"] - v["Lcb"], s * v["bb"], -v["H"] + v["hcb"]), name,
         (-v["Lcb"], 0.0, 0.0), v["crb"], v["betarb"], param="crb"))
-    _add_tyre(layout, v, name, (-v["Lkb"], s * v["bkb"], -v["Rkb"]), wheel)
+    _add_tyre(layout, v, name, (-v["Lkb"], s * v["bkb"], -v["Rkb"]), wheel, v["Rkb"])
     return name, (-v["Lsb"], 0.0, 0.0)
 
 
@@ -307,7 +325,7 @@ def _beam_axle(layout, v):
         layout.springs.append(SpringSpec(
             f"spring_{wheel}", "spring", "body", (-v["Lb"], s * v["Lcb"], -v["H"] + v["hcb"]),
             "beam", (0.0, s * v["Lcb"], 0.0), v["crb"], v["betarb"], param="crb"))
-        _add_tyre(layout, v, "beam", (0.0, s * v["bkb"], -v["Rkb"]), wheel)
+        _add_tyre(layout, v, "beam", (0.0, s * v["bkb"], -v["Rkb"]), wheel, v["Rkb"])
     layout.links.append(LinkSpec("arb_rear", "beam", (0.0, -v["Lsb"], 0.0), "beam",
                                  (0.0, v["Lsb"], 0.0), v["csb"]))
 
@@ -350,9 +368,11 @@ def _quarter_car_layout(v):
                                    tuple(Z)))
     layout.springs.append(SpringSpec("spring_W", "spring", "body", (0.0, 0.0, 0.0), "wheel",
                                      (0.0, 0.0, 0.0), v["k_s"], v["c_s"], param="k_s"))
+    # the wheel only translates, so any radius gives the same tyre; use L_t
     layout.springs.append(SpringSpec("tyre_W", "tyre", WORLD,
                                      (0.0, 0.0, -v["L_s"] - v["L_t"]), "wheel", (0.0, 0.0, 0.0),
-                                     v["k_t"], v["c_t"], wheel="W", param="k_t"))
+                                     v["k_t"], v["c_t"], wheel="W", param="k_t",
+                                     radius=v["L_t"]))
     return layout
 
 
@@ -366,8 +386,11 @@ class VehiclePlant:
         params: the VehicleParameters.
         q_index: for each paper coordinate, its index in Drake's q (and v).
         bodies: name -> drake RigidBody.
-        spring_elements: spring name -> LinearSpringDamper.
+        spring_elements: spring name -> LinearSpringDamper (not the tyres).
         design_lengths: spring name -> length at the design pose [m].
+        tyres: TyreWheel per vertical tyre, in ``layout.wheels`` order.
+        tyre_road_z: design road height under each of them [m] (the road
+            input u is added to it).
         preloads: element name -> preload (spring tension [N], positive
             pulls the ends together; joint spring force [N]).
         gravity_on: whether the gravity field is on.
@@ -382,6 +405,8 @@ class VehiclePlant:
     design_lengths: dict
     preloads: dict
     gravity_on: bool
+    tyres: tuple = ()
+    tyre_road_z: np.ndarray = None
 
     @property
     def coordinates(self):
@@ -434,13 +459,16 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
         name = j.coordinate or f"joint{k}"
         joints[name] = plant.AddJoint(cls(name, frame, bodies[j.child].body_frame(),
                                           np.asarray(j.axis, float)))
-    springs, lengths = {}, {}
+    springs, lengths, tyres = {}, {}, {}
     for s in layout.springs:
         length = _spring_length(layout, s)
         if length <= 0.0:
             raise SuspensionDataError(params.path, s.name, "spring end points coincide")
         lengths[s.name] = length
         tension = preloads.get(s.name, 0.0)
+        if s.kind == "tyre":
+            tyres[s.wheel] = _tyre_wheel(params, s, bodies, tension, unilateral=gravity)
+            continue
         if tension != 0.0 and not s.stiffness > 0:
             raise SuspensionDataError(
                 params.path, s.param or s.name,
@@ -470,8 +498,50 @@ def MakeVehiclePlant(params, *, gravity=True, preloads=None):
     vi = np.array([joints[c].velocity_start() for c in layout.coordinates], dtype=int)
     if plant.num_positions() != len(layout.coordinates) or not np.array_equal(q_index, vi):
         raise RuntimeError("internal: coordinate bookkeeping does not match the plant")
+    wheels = tuple(tyres[w] for w in layout.wheels)
+    road_z = np.array([layout.point(s.body_b, s.p_b)[2] for w in layout.wheels
+                       for s in layout.springs if s.kind == "tyre" and s.wheel == w])
     return VehiclePlant(plant, layout, params, q_index, bodies, springs, lengths, preloads,
-                        gravity)
+                        gravity, wheels, road_z)
+
+
+def _tyre_wheel(params, s, bodies, tension, unilateral):
+    """TyreWheel of a vertical-tyre SpringSpec: centre R_k above the design
+    contact point, spin axis body y, unloaded radius R_k + F0/c (F0 = -tension,
+    the static load)."""
+    load = -float(tension)
+    if load < 0.0:
+        raise SuspensionDataError(params.path, s.param or s.name,
+                                  f"{s.name}: the static tyre load is {load:.4g} N < 0 "
+                                  "(the tyre would have to pull)")
+    radius = s.radius + (load / s.stiffness if s.stiffness > 0 else 0.0)
+    centre = tuple(np.asarray(s.p_b, float) + s.radius * Z)
+    return TyreWheel(int(bodies[s.body_b].index()), centre, tuple(Y),
+                     TyreParams(s.stiffness, s.damping, radius), s.wheel,
+                     unilateral=unilateral)
+
+
+def AddTyreForces(vp, plant, context, forces, road_z=None, road_zdot=None):
+    """Add the thin-disc tyre forces of ``vp`` to MultibodyForces ``forces``
+    of ``plant`` (vp.plant or its AutoDiff clone) at ``context``; road
+    heights ``road_z`` (default: the design road, vp.tyre_road_z) [m] and
+    rates [m/s] per wheel. Same code as the Diagram's TyreForceSystem."""
+    from pydrake.multibody.math import SpatialForce_
+
+    z = vp.tyre_road_z if road_z is None else road_z
+    zd = np.zeros(len(vp.tyres)) if road_zdot is None else road_zdot
+    world = plant.world_frame()
+    for k, w in enumerate(vp.tyres):
+        body = plant.get_body(BodyIndex(w.body_index))
+        X_WB = plant.EvalBodyPoseInWorld(context, body)
+        V_WB = plant.EvalBodySpatialVelocityInWorld(context, body)
+        p_BC_B, force, _ = tyre_wrench(w, X_WB, V_WB, z[k], zd[k])
+        p_BC_W = X_WB.rotation().matrix() @ p_BC_B
+        if isinstance(force, float):
+            F = SpatialForce_[float](np.zeros(3), force * Z)
+        else:
+            F = SpatialForce_[type(force)](np.array([0.0 * force] * 3), force * Z)
+        body.AddInForce(context, p_BC_W, F, world, forces)
 
 
 def point_jacobian(vp, context, body, p, frame_a=None, frame_e=None):
@@ -519,54 +589,52 @@ def link_stiffness_matrix(vp, context=None):
     return K
 
 
-def road_input_matrices(vp, context=None):
-    """Generalized force per unit road height and per unit road rate.
-
-    Returns (G_h, G_r), each n x n_wheels in Drake order: raising the road
-    under wheel k by u_k [m] at rate r_k [m/s] adds G_h[:, k] u_k +
-    G_r[:, k] r_k to the generalized forces (k_t J_z^T, d_t J_z^T, with
-    J_z the vertical Jacobian of the contact point)."""
-    ctx = context if context is not None else vp.plant.CreateDefaultContext()
-    n = vp.plant.num_velocities()
-    wheels = vp.layout.wheels
-    Gh = np.zeros((n, len(wheels)))
-    Gr = np.zeros((n, len(wheels)))
-    for s in vp.layout.springs:
-        if s.kind == "tyre":
-            k = wheels.index(s.wheel)
-            Jz = point_jacobian(vp, ctx, s.body_b, s.p_b)[2]
-            Gh[:, k] = s.stiffness * Jz
-            Gr[:, k] = s.damping * Jz
-    return Gh, Gr
-
-
 def MakeVehicleDiagram(vp):
-    """Diagram: plant + anti-roll-bar generalized springs + road input.
+    """Diagram: plant + thin-disc tyres on the road + anti-roll-bar
+    generalized springs.
 
     Input port "road" (size 2 n_w, n_w = len(layout.wheels)): the road height
-    under each wheel [m] followed by its rate [m/s]. Output port "state"
-    (Drake x = [q; v]). The road enters through the tyres as generalized
-    forces (see road_input_matrices); the anti-roll bars as -K_arb q.
+    under each wheel relative to its design contact height [m], followed by
+    its rate [m/s]. Output ports "state" (Drake x = [q; v]), "acceleration"
+    (Drake vdot), "tyre_force" (radial tyre force per wheel [N] >= 0) and
+    "in_contact" (1/0 per wheel). The road acts through the TyreForceSystem
+    (lift-off included); the anti-roll bars as -K_arb q. Scalar-convertible
+    (Drake Linearize uses it).
 
     Returns (diagram, plant) where plant is the MultibodyPlant inside.
     """
+    from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
+
     plant = vp.plant
     n = plant.num_positions()
+    nw = len(vp.tyres)
     ctx = plant.CreateDefaultContext()
     K_arb = link_stiffness_matrix(vp, ctx)
-    Gh, Gr = road_input_matrices(vp, ctx)
     builder = DiagramBuilder()
     builder.AddSystem(plant)
     arb = builder.AddSystem(MatrixGain(np.hstack([-K_arb, np.zeros((n, n))])))
     arb.set_name("anti_roll_bars")
-    road = builder.AddSystem(MatrixGain(np.hstack([Gh, Gr])))
-    road.set_name("tyre_road_input")
-    adder = builder.AddSystem(Adder(2, n))
     builder.Connect(plant.get_state_output_port(), arb.get_input_port())
-    builder.Connect(arb.get_output_port(), adder.get_input_port(0))
-    builder.Connect(road.get_output_port(), adder.get_input_port(1))
-    builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
+    builder.Connect(arb.get_output_port(), plant.get_applied_generalized_force_input_port())
+    tyres = builder.AddSystem(TyreForceSystem(list(vp.tyres)))
+    tyres.set_name("tyres")
+    road = builder.AddSystem(Demultiplexer([nw, nw]))
+    road.set_name("road_split")
+    datum = builder.AddSystem(ConstantVectorSource(np.asarray(vp.tyre_road_z, float)))
+    datum.set_name("road_datum")
+    height = builder.AddSystem(Adder(2, nw))
+    builder.Connect(road.get_output_port(0), height.get_input_port(0))
+    builder.Connect(datum.get_output_port(), height.get_input_port(1))
+    builder.Connect(height.get_output_port(), tyres.GetInputPort("road_z"))
+    builder.Connect(road.get_output_port(1), tyres.GetInputPort("road_zdot"))
+    builder.Connect(plant.get_body_poses_output_port(), tyres.GetInputPort("body_poses"))
+    builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                    tyres.GetInputPort("body_spatial_velocities"))
+    builder.Connect(tyres.GetOutputPort("spatial_forces"),
+                    plant.get_applied_spatial_force_input_port())
     builder.ExportInput(road.get_input_port(), "road")
     builder.ExportOutput(plant.get_state_output_port(), "state")
+    builder.ExportOutput(plant.get_generalized_acceleration_output_port(), "acceleration")
+    builder.ExportOutput(tyres.GetOutputPort("contact_force_N"), "tyre_force")
+    builder.ExportOutput(tyres.GetOutputPort("in_contact"), "in_contact")
     return builder.Build(), plant
-

@@ -4,18 +4,22 @@ radial spring-damper that lifts off.
 Geometry (world frame W, ISO 8855, z up; the road is locally flat at
 height z_r with normal +z):
   * wheel centre Wo at p_WWo, unit spin axis a (world);
-  * the disc's lowest point P = Wo + R_u·d, d = unit((a·z)a - z), the
-    downward direction in the wheel plane (R_u: unloaded radius);
-  * radial deflection delta = z_r - P_z (> 0: tyre compressed);
-  * contact point C = P + delta·z, on the road directly above P.
+  * d = unit((a·z)a - z), the downward direction in the wheel plane;
+  * contact point C = Wo + r·d on the road (the wheel plane, the road plane
+    and the plane through the spin axis normal to the road meet there, as
+    in Pacejka's and Chrono's tyre frames); r = (Wo_z - z_r)/(-d_z) is the
+    loaded radius;
+  * radial deflection delta = R_u - r (> 0: compressed; R_u the unloaded
+    radius).
 C is a geometric point, not a material point of the wheel carrier: when
 the carrier rotates about an axis parallel to the spin axis (a trailing
 arm) C stays below the wheel centre; when it cambers (a transverse arm) C
-moves sideways with the disc.
+moves sideways by r times the camber angle. So a static load F0 gives a
+trailing arm no geometric stiffness and a transverse arm -F0·r.
 
-Force: F = k·delta + c·deltadot along +z at C, with deltadot = zdot_r -
-v_Cz (v_C: velocity of the carrier's material point at C); F = 0 when
-delta < 0 (lifted off) and never negative (no pull).
+Force: F = k·delta + c·deltadot along the road normal +z at C, with
+deltadot = (zdot_r - v_Cz)/(-d_z) (v_C: velocity of the carrier's material
+point at C); F = 0 when delta < 0 (lifted off) and never negative (no pull).
 
 Scalar-generic (float or AutoDiffXd), so the vehicle plants use the same
 code in simulation and in their exact linearisation.
@@ -53,7 +57,7 @@ class TyreParams:
     """Radial tyre parameters.
 
     Attributes:
-        radial_stiffness_N_per_m: k > 0 [N/m].
+        radial_stiffness_N_per_m: k >= 0 [N/m] (0: no radial force).
         radial_damping_Ns_per_m: c >= 0 [N*s/m].
         unloaded_radius_m: R_u > 0 [m] (the loaded radius is R_u - F/k).
     """
@@ -65,8 +69,8 @@ class TyreParams:
     def __post_init__(self):
         k, c, r = (self.radial_stiffness_N_per_m, self.radial_damping_Ns_per_m,
                    self.unloaded_radius_m)
-        if not (np.isfinite(k) and k > 0):
-            raise UsageError(f"tyre: radial_stiffness_N_per_m must be > 0, got {k}")
+        if not (np.isfinite(k) and k >= 0):
+            raise UsageError(f"tyre: radial_stiffness_N_per_m must be >= 0, got {k}")
         if not (np.isfinite(c) and c >= 0):
             raise UsageError(f"tyre: radial_damping_Ns_per_m must be >= 0, got {c}")
         if not (np.isfinite(r) and r > 0):
@@ -84,6 +88,9 @@ class TyreWheel:
         spin_axis_B: spin axis in B (normalised here) [-].
         params: TyreParams.
         name: label (log columns).
+        unilateral: True (the tyre lifts off); False keeps the linear
+            spring-damper in tension too (only for the unstressed reference
+            plant whose linearisation is the paper's elastic stiffness).
     """
 
     body_index: int
@@ -91,6 +98,7 @@ class TyreWheel:
     spin_axis_B: tuple
     params: TyreParams
     name: str = "wheel"
+    unilateral: bool = True
 
 
 @dataclass
@@ -98,13 +106,15 @@ class TyreContact:
     """Thin-disc contact geometry (world frame).
 
     Attributes:
-        p_WP: lowest point of the disc [m].
-        p_WC: contact point on the road above P [m].
-        deflection_m: z_r - P_z [m] (> 0 in contact).
+        p_WC: contact point on the road [m].
+        down_W: d, unit downward direction in the wheel plane [-].
+        loaded_radius_m: r = |C - Wo| [m].
+        deflection_m: R_u - r [m] (> 0 in contact).
     """
 
-    p_WP: np.ndarray
     p_WC: np.ndarray
+    down_W: np.ndarray
+    loaded_radius_m: object
     deflection_m: object
 
 
@@ -115,26 +125,29 @@ def _value(x):
 def thin_disc_contact(p_WWo, spin_axis_W, road_z, unloaded_radius_m):
     """Thin-disc contact of a wheel centred at p_WWo [m] with unit spin axis
     ``spin_axis_W`` on a flat road at height road_z [m]; see the module
-    docstring. Works on floats or AutoDiffXd. Raises UsageError for a
-    vertical spin axis (the disc lies flat: no lowest point)."""
+    docstring. Works on floats or AutoDiffXd. Raises UsageError for a spin
+    axis within 1e-6 rad of vertical (the disc lies flat)."""
     a = np.asarray(spin_axis_W)
-    c = a[2]
-    d = c * a - _Z
+    d = a[2] * a - _Z
     n2 = d @ d
     if _value(n2) < 1e-12:
         raise UsageError("tyre: the spin axis is vertical; the thin disc has no lowest point")
-    p_WP = np.asarray(p_WWo) + (unloaded_radius_m / n2 ** 0.5) * d
-    delta = road_z - p_WP[2]
-    return TyreContact(p_WP, p_WP + delta * _Z, delta)
+    d = d / n2 ** 0.5
+    p_WWo = np.asarray(p_WWo)
+    r = (p_WWo[2] - road_z) / (-d[2])
+    return TyreContact(p_WWo + r * d, d, r, unloaded_radius_m - r)
 
 
-def tyre_radial_force(deflection_m, deflection_rate_mps, params):
+def tyre_radial_force(deflection_m, deflection_rate_mps, params, unilateral=True):
     """Radial force F [N] >= 0: k·delta + c·deltadot in contact (delta >= 0),
-    0 when lifted off; a negative sum (fast rebound) is clipped to 0."""
-    if _value(deflection_m) < 0.0:
-        return 0.0 * deflection_m
+    0 when lifted off; a negative sum (fast rebound) is clipped to 0.
+    ``unilateral=False``: the plain linear spring-damper (may pull)."""
     f = params.radial_stiffness_N_per_m * deflection_m \
         + params.radial_damping_Ns_per_m * deflection_rate_mps
+    if not unilateral:
+        return f
+    if _value(deflection_m) < 0.0:
+        return 0.0 * deflection_m
     return f if _value(f) >= 0.0 else 0.0 * f
 
 
@@ -152,7 +165,8 @@ def tyre_wrench(wheel, X_WB, V_WB, road_z, road_zdot):
     w, v = V_WB.rotational(), V_WB.translational()
     v_Cz = v[2] + w[0] * p_BoC_W[1] - w[1] * p_BoC_W[0]
     delta = contact.deflection_m
-    force = tyre_radial_force(delta, road_zdot - v_Cz, wheel.params)
+    rate = (road_zdot - v_Cz) / (-contact.down_W[2])
+    force = tyre_radial_force(delta, rate, wheel.params, wheel.unilateral)
     return R.T @ p_BoC_W, force, _value(delta) >= 0.0
 
 

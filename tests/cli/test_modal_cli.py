@@ -40,8 +40,8 @@ def test_shipped_models():
     (lambda p, r: r.update(base=None, parameters={"m0": 1000.0}), "g", "missing"),
     # arm CG on the pivot axis with no inertia about it: both parameters named
     (lambda p, r: p.update(Jpxf=1e-20, Lmpf=0.0), "Jpxf, Lmpf", "singular mass matrix"),
-    # the compressed tyre column T/Lgz destabilises; Lgz is the parameter to raise
-    (lambda p, r: p.update(Lgz=0.001), "Lgz", "unstable equilibrium"),
+    # the tyre load at depth Rk on a transverse arm (thin disc: -F0 Rk) destabilises
+    (lambda p, r: p.update(Rkf=20.0), "Rkf", "unstable equilibrium"),
     # no tyre stiffness: nothing carries the weight
     (lambda p, r: p.update(cgz=0.0), "cgz", "zero stiffness"),
     (lambda p, r: p.update(crf=0.0), "crf", "cannot be a static equilibrium"),

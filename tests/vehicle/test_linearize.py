@@ -44,15 +44,16 @@ def test_drake_linearize_matches_mass_stiffness_damping(kunchev_name):
 
 def test_pitch_geometric_stiffness_closed_form():
     """Fig. 1 pitch: gravity on the arm CGs (depth H) and the tyre preloads T
-    acting at depth d = H + Rk on vertical lines of length Lgz give
-    K_geo(psi0, psi0) = 4 mp g H + sum_T T (d + d^2 / Lgz)."""
+    (tension, < 0) give K_geo(psi0, psi0) = 4 mp g H + sum_T T·H: pitching
+    the body turns every wheel about an axis parallel to its spin axis, so
+    the thin-disc contact stays below the wheel centre (depth H) and the
+    vertical tyre force does not tilt."""
     lm = linear_model("kunchev_fig1")
     v = lm.params.values
     expected = 4 * v["mp"] * v["g"] * v["H"]
     for name, T in lm.equilibrium.preloads.items():
         if name.startswith("tyre_"):
-            d = v["H"] + (v["Rkf"] if name[-2] == "F" else v["Rkb"])
-            expected += T * (d + d * d / v["Lgz"])
+            expected += T * v["H"]
     i = lm.coordinates.index("psi0")
     assert lm.K_geometric[i, i] == pytest.approx(expected, rel=1e-9)
 
@@ -86,8 +87,9 @@ def test_road_rate_input_for_damped_tyre():
 
 
 def test_unstable_equilibrium_is_reported():
-    """A short preloaded tyre line is a compressed column: its negative
-    transverse stiffness T/L beats the elastic pitch/roll stiffness."""
-    p = load_vehicle_parameters("kunchev_fig2").replace(Lgz=0.001)
+    """A transverse arm carries its tyre load F0 at depth R_k below the pivot:
+    the thin-disc contact moves out as the arm turns, -F0·R_k; with R_k = 20 m
+    it beats the arm's elastic stiffness."""
+    p = load_vehicle_parameters("kunchev_fig2").replace(Rkf=20.0)
     with pytest.raises(ValueError, match="unstable equilibrium"):
         LinearizeVehicle(p)
