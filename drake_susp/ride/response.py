@@ -17,6 +17,8 @@ Random road: each wheel track (left: FL, RL; right: FR, RR) is an ISO 8608
 profile of the given class; the rear wheel sees the front one delayed by
 wheelbase / V; the two tracks are uncorrelated (or with the coherence
 given). ISO 2631-1 Wk weighting is applied to the bounce acceleration.
+
+The time-domain ride simulation is drake_susp.dynamics.vehicle_ride.
 """
 
 from dataclasses import dataclass
@@ -34,8 +36,7 @@ __all__ = [
     "heave_transmissibility",
     "RideRms",
     "ride_rms",
-    "RideSimulation",
-    "MakeRideSimulationDiagram",
+    "wheel_offsets",
 ]
 
 # Default ride_rms grid over the ISO 8608 band, log-spaced points per decade
@@ -43,7 +44,7 @@ __all__ = [
 _POINTS_PER_DECADE = 2000
 
 
-def _wheel_offsets(wheel_x):
+def wheel_offsets(wheel_x):
     """Distance [m] each contact point trails the foremost one; divided by
     the speed V it is the delay with which the wheel sees the road."""
     wheel_x = np.asarray(wheel_x, float)
@@ -86,7 +87,7 @@ class RoadInputModel:
         rate = set(range(nw, 2 * nw))
         if nw == 1:
             return [[0.0, 0.0]], [[0, 1]], rate
-        delay = _wheel_offsets(self.wheel_x) / speed
+        delay = wheel_offsets(self.wheel_x) / speed
         delays, inputs = [], []
         for side in ("L", "R"):
             ks = [k for k, w in enumerate(self.wheels) if w.endswith(side)]
@@ -150,7 +151,7 @@ def heave_transmissibility(rim, f_hz, speed=None):
     jw = 2j * np.pi * np.asarray(f_hz, float).ravel()
     out = np.zeros(H.shape[:2], dtype=complex)
     delay = np.zeros(rim.num_wheels) if speed is None else \
-        _wheel_offsets(rim.wheel_x) / float(speed)
+        wheel_offsets(rim.wheel_x) / float(speed)
     for k in range(rim.num_wheels):
         out += H[:, :, k] * np.exp(-jw * delay[k])[:, None]
     return out
@@ -209,97 +210,3 @@ def ride_rms(rim, road_class="C", speed=20.0, f_hz=None, track_coherence=None):
                                 output_names=names)
     return RideRms(str(road_class), float(speed), dict(zip(names, map(float, resp.rms))), units,
                    resp)
-
-
-class _FadedProfile:
-    """p(x) * s(x + offset): smooth 0 -> 1 fade-in over ``ramp_m`` metres of
-    travel (cosine), so the simulation starts from the design pose."""
-
-    def __init__(self, profile, offset, ramp_m):
-        self._p, self._off, self._ramp = profile, float(offset), float(ramp_m)
-
-    def _s(self, x):
-        xi = np.clip((np.asarray(x, float) + self._off) / self._ramp, 0.0, 1.0)
-        return 0.5 - 0.5 * np.cos(np.pi * xi), 0.5 * np.pi / self._ramp * np.sin(np.pi * xi)
-
-    def __call__(self, x):
-        s, _ = self._s(x)
-        return self._p(x) * s
-
-    def slope(self, x):
-        s, ds = self._s(x)
-        return self._p.slope(x) * s + self._p(x) * ds
-
-
-@dataclass
-class RideSimulation:
-    """A ride simulation Diagram and how to read its logs.
-
-    Attributes:
-        diagram: source -> vehicle -> loggers.
-        state_logger, road_logger: VectorLogSink systems (vehicle state
-            [q; v], road heights under the wheels [m]).
-        q_index: index of each paper coordinate in the logged q.
-        coordinates: paper coordinate names.
-        wheels: wheel names of the road log columns.
-        linear: True for the linearised plant (state = paper [q; v]).
-    """
-
-    diagram: object
-    state_logger: object
-    road_logger: object
-    q_index: np.ndarray
-    coordinates: tuple
-    wheels: tuple
-    linear: bool
-
-
-def MakeRideSimulationDiagram(params, road_class="C", speed=20.0, seed=0, linear=False,
-                              ramp_m=10.0, coherence_same_road=False, n_terms=1000):
-    """Diagram with the vehicle (full preloaded MultibodyPlant diagram, or its
-    Drake linearisation as a LinearSystem), an ISO 8608 road source
-    (drake_susp.ride RoadProfileSource, one random profile per track, rear
-    wheels delayed by wheelbase / V, faded in over ``ramp_m``), and
-    VectorLogSink loggers of the state and the road heights. ``n_terms``:
-    harmonics per synthesised profile (see iso8608.random_road_profile)."""
-    from pydrake.systems.framework import DiagramBuilder
-    from pydrake.systems.primitives import LinearSystem, LogVectorOutput, Multiplexer
-
-    from drake_susp.vehicle.linearize import LinearizeVehicle
-    from drake_susp.vehicle.plants import MakeVehicleDiagram, MakeVehiclePlant
-    from drake_susp.ride.iso8608 import random_road_profile
-    from drake_susp.ride.road_source import RoadProfileSource
-
-    lm = LinearizeVehicle(params)
-    nw, n = len(lm.wheels), lm.num_dof
-    rng = np.random.default_rng(seed)
-    left = random_road_profile(road_class, rng, n_terms=n_terms)
-    right = left if coherence_same_road else random_road_profile(road_class, rng,
-                                                                  n_terms=n_terms)
-    offsets = _wheel_offsets(lm.wheel_x)
-    profiles = [_FadedProfile(left if w.endswith("L") or w == "W" else right, off, ramp_m)
-                for w, off in zip(lm.wheels, offsets)]
-    builder = DiagramBuilder()
-    road = builder.AddSystem(RoadProfileSource(profiles, speed, x_offsets_m=offsets))
-    mux = builder.AddSystem(Multiplexer([nw, nw]))
-    builder.Connect(road.GetOutputPort("road_height"), mux.get_input_port(0))
-    builder.Connect(road.GetOutputPort("road_rate"), mux.get_input_port(1))
-    if linear:
-        vehicle = builder.AddSystem(LinearSystem(lm.A, lm.B_road, np.eye(2 * n),
-                                                 np.zeros((2 * n, 2 * nw))))
-        road_in, state_out = vehicle.get_input_port(), vehicle.get_output_port()
-        q_index = np.arange(n)
-    else:
-        # lm.vehicle is already built into the Diagram that LinearizeVehicle
-        # linearised, and a Drake system belongs to one Diagram only: rebuild
-        # the plant from the solved preloads (no second equilibrium solve).
-        vp = MakeVehiclePlant(lm.params, gravity=True, preloads=lm.equilibrium.preloads)
-        sub, _ = MakeVehicleDiagram(vp)
-        vehicle = builder.AddSystem(sub)
-        road_in, state_out = vehicle.GetInputPort("road"), vehicle.GetOutputPort("state")
-        q_index = vp.q_index
-    builder.Connect(mux.get_output_port(), road_in)
-    state_log = LogVectorOutput(state_out, builder)
-    road_log = LogVectorOutput(road.GetOutputPort("road_height"), builder)
-    return RideSimulation(builder.Build(), state_log, road_log, np.asarray(q_index),
-                          lm.coordinates, lm.wheels, linear)

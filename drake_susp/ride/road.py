@@ -549,7 +549,7 @@ class RoadSource:
     Made by :func:`MakeRoadSource`. Attributes:
         system: the Drake subsystem (a Diagram) with output ports
             "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2], one
-            entry per wheel.
+            entry per wheel, and "road_all" (the three stacked).
         grid: the :class:`RoadGrid` it plays back.
         trajectory: the PiecewisePolynomial of z (n_wheels x 1).
     """
@@ -587,7 +587,9 @@ def MakeRoadSource(builder, road, speed_mps, duration_s, wheel_x_offsets_m=(0.0,
         name: the subsystem's name.
 
     Output ports of ``.system`` (vectors, one entry per wheel, in the order
-    given): "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2].
+    given): "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2]; and
+    "road_all" = [z; zdot; zddot] (3 n_wheels, no demultiplexer: the
+    cheapest feed for a LinearSystem).
     Raises UsageError for a bad spec, speed or duration.
     """
     from pydrake.systems.framework import DiagramBuilder
@@ -604,6 +606,7 @@ def MakeRoadSource(builder, road, speed_mps, duration_s, wheel_x_offsets_m=(0.0,
     sub.Connect(src.get_output_port(), demux.get_input_port())
     for k, port in enumerate(("road_z", "road_zdot", "road_zddot")):
         sub.ExportOutput(demux.get_output_port(k), port)
+    sub.ExportOutput(src.get_output_port(), "road_all")
     system = builder.AddSystem(sub.Build())
     system.set_name(name)
     return RoadSource(system, grid, traj)
