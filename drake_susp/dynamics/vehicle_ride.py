@@ -189,6 +189,8 @@ class RideResult:
         wall_time_s: simulation wall time (Simulator.AdvanceTo) [s].
         setup_time_s: Diagram building (linearisation and road) [s].
         real_time_factor: duration / wall_time_s.
+        wheels: wheel names (log column suffixes).
+        linear_model: the LinearVehicleModel (for the PSD route).
     """
 
     log: SimulationLog
@@ -197,6 +199,8 @@ class RideResult:
     wall_time_s: float
     setup_time_s: float
     real_time_factor: float
+    wheels: tuple = ()
+    linear_model: object = field(default=None, repr=False)
 
 
 def RunRideSimulation(vehicle, road, speed_mps, duration_s, model="linear",
@@ -252,7 +256,7 @@ def RunRideSimulation(vehicle, road, speed_mps, duration_s, model="linear",
         in_contact=[f"in_contact_{w}_1" for w in rd.wheels],
         static_tyre_load=rd.static_tyre_load_N)
     return RideResult(log, metrics, int(sim.get_num_steps_taken()), wall, setup,
-                      float(duration_s) / wall if wall > 0 else math.inf)
+                      float(duration_s) / wall if wall > 0 else math.inf, rd.wheels, lm)
 
 
 def _complete_columns(rd, cols):

@@ -345,7 +345,8 @@ def _iso_track(spec, x_lo, x_hi, rng):
     Harmonics n_i = i/L (L >= 2 (x_hi - x_lo), so nothing repeats within the
     run), amplitude sqrt(2·integral of G_d over the bin) (the realisation's
     variance is the band variance), phases uniform; then a cosine fade-in
-    over fade_m from x_lo + 0."""
+    over [0, fade_m], flat before x = 0 (so every wheel, the rear ones
+    behind x = 0, starts on a flat road)."""
     n1, n2 = ISO8608_BAND
     dx = 1.0 / (n2 * _ISO_SAMPLES_PER_WAVELENGTH)
     span = max(x_hi - x_lo, 1.0)
@@ -368,7 +369,7 @@ def _iso_track(spec, x_lo, x_hi, rng):
     keep = x <= x_hi + 2 * dx
     x, h, dh = x[keep], h[keep], dh[keep]
     if spec.fade_m > 0:
-        xi = np.clip((x - x_lo) / spec.fade_m, 0.0, 1.0)
+        xi = np.clip(x / spec.fade_m, 0.0, 1.0)
         s = 0.5 - 0.5 * np.cos(np.pi * xi)
         ds = np.where(xi < 1, 0.5 * np.pi / spec.fade_m * np.sin(np.pi * xi), 0.0)
         h, dh = h * s, dh * s + h * ds
