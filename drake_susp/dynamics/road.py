@@ -1,31 +1,8 @@
-"""Road profiles for dynamics Diagrams (re-exported from drake_susp.ride.road,
-where the ride simulation of the vehicle models can use them too).
-
-See :mod:`drake_susp.ride.road` and docs/dynamics.md.
+"""Road profiles for dynamics Diagrams: RoadSpec, parse_road_spec,
+MakeRoadSource and the rest of :mod:`drake_susp.ride.road`, re-exported here
+(the module lives in ``ride`` so that the vehicle ride simulation and the
+suspension rigs share one road source). See docs/dynamics.md.
 """
 
-from drake_susp.ride.road import (
-    ROAD_KINDS,
-    MakeRoadProfile,
-    MakeRoadSource,
-    RoadGrid,
-    RoadProfile,
-    RoadSource,
-    RoadSpec,
-    SampleRoad,
-    format_road_spec,
-    parse_road_spec,
-)
-
-__all__ = [
-    "RoadSpec",
-    "ROAD_KINDS",
-    "parse_road_spec",
-    "format_road_spec",
-    "RoadProfile",
-    "MakeRoadProfile",
-    "RoadGrid",
-    "SampleRoad",
-    "RoadSource",
-    "MakeRoadSource",
-]
+from drake_susp.ride.road import *  # noqa: F401,F403 (curated re-export)
+from drake_susp.ride.road import __all__  # noqa: F401

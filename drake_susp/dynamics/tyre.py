@@ -1,27 +1,8 @@
-"""The tyre model for dynamics Diagrams (re-exported from
-drake_susp.vehicle.tyre, which the vehicle plants use too: one model).
-
-See :mod:`drake_susp.vehicle.tyre` and docs/dynamics.md.
+"""The tyre of dynamics Diagrams: TyreParams, thin_disc_contact,
+TyreForceSystem and the rest of :mod:`drake_susp.vehicle.tyre`, re-exported
+here (the module lives in ``vehicle`` because the vehicle plants use the
+same tyre: one model for every plant). See docs/dynamics.md.
 """
 
-from drake_susp.vehicle.tyre import (
-    TyreContact,
-    TyreForceSystem,
-    TyreForceSystem_,
-    TyreParams,
-    TyreWheel,
-    thin_disc_contact,
-    tyre_radial_force,
-    tyre_wrench,
-)
-
-__all__ = [
-    "TyreParams",
-    "TyreWheel",
-    "TyreContact",
-    "thin_disc_contact",
-    "tyre_radial_force",
-    "tyre_wrench",
-    "TyreForceSystem",
-    "TyreForceSystem_",
-]
+from drake_susp.vehicle.tyre import *  # noqa: F401,F403 (curated re-export)
+from drake_susp.vehicle.tyre import __all__  # noqa: F401
