@@ -4,7 +4,8 @@ Submodules:
     iso8608      road PSDs, class values/limits, profile synthesis;
     iso2631      frequency weightings and comfort metrics;
     frf          state-space FRFs and RMS response to random roads;
-    road_source  Drake LeafSystem giving road height/rate per wheel, bumps.
+    road         road specs and the Drake road source (MakeRoadSource);
+    road_source  the bump profile.
 
 Conventions and choices: docs/ride.md.
 """
@@ -39,7 +40,8 @@ from drake_susp.ride.iso8608 import (
     synthesize_profile,
     temporal_psd,
 )
-from drake_susp.ride.road_source import BumpProfile, RoadProfileSource, bump_profile
+from drake_susp.ride.road import MakeRoadSource, RoadSpec, SampleRoad, parse_road_spec
+from drake_susp.ride.road_source import BumpProfile, bump_profile
 
 __all__ = [
     # ISO 8608
@@ -69,8 +71,11 @@ __all__ = [
     "road_input_frf",
     "RideResponse",
     "rms_response_to_road",
-    # Drake road input
-    "RoadProfileSource",
+    # road input
+    "RoadSpec",
+    "parse_road_spec",
+    "SampleRoad",
+    "MakeRoadSource",
     "BumpProfile",
     "bump_profile",
 ]

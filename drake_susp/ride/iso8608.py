@@ -234,15 +234,6 @@ def synthesize_profile(x, road_class, rng=None, n_band=ISO8608_BAND, n_terms=100
 
     h(x) = sum_i sqrt(2·G_d(n_i)·dn)·cos(2*pi*n_i*x + phi_i); see
     :func:`random_road_profile` (use it directly when the same realisation
-    must be evaluated again, e.g. in :class:`RoadProfileSource`).
+    must be evaluated again).
     """
     return random_road_profile(road_class, rng, n_band, n_terms)(x)
-
-
-def __getattr__(name):
-    # The road-input LeafSystem and the bump helper live in road_source.py
-    # (they need pydrake); expose them here lazily as well.
-    if name in ("RoadProfileSource", "bump_profile", "BumpProfile"):
-        from drake_susp.ride import road_source
-        return getattr(road_source, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

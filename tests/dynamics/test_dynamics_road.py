@@ -118,3 +118,22 @@ def test_csv_road(tmp_path):
     bad.write_text("a,b\n1,2\n3,4\n")
     with pytest.raises(UsageError, match="x_m"):
         _src(f"csv:path={bad}", 10.0, 1.0)
+
+
+def test_integrated_rate_reproduces_height_in_a_diagram():
+    """Integrating the road_zdot port in a Diagram gives back road_z (ISO road,
+    two wheels 2.7 m apart)."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.primitives import Integrator
+
+    builder = DiagramBuilder()
+    src = MakeRoadSource(builder, "iso8608:class=C:seed=9:fade_m=1", 20.0, 1.5, (0.0, 2.7),
+                         ("left", "left"))
+    integ = builder.AddSystem(Integrator(2))
+    builder.Connect(src.GetOutputPort("road_zdot"), integ.get_input_port(0))
+    sim = Simulator(builder.Build())
+    sim.get_mutable_integrator().set_target_accuracy(1e-9)
+    sim.AdvanceTo(1.5)
+    integ_ctx = integ.GetMyContextFromRoot(sim.get_context())
+    assert np.max(np.abs(src.heights(1.5))) > 1e-3
+    assert integ.get_output_port(0).Eval(integ_ctx) == pytest.approx(src.heights(1.5), abs=1e-7)

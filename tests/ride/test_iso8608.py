@@ -136,10 +136,3 @@ def test_reproducible_with_seed():
     assert np.array_equal(synthesize_profile(x, "A", rng=1), synthesize_profile(x, "A", rng=1))
     assert not np.array_equal(synthesize_profile(x, "A", rng=1),
                               synthesize_profile(x, "A", rng=2))
-
-
-def test_lazy_alias_of_drake_helpers():
-    from drake_susp.ride import road_source
-
-    assert iso8608.RoadProfileSource is road_source.RoadProfileSource
-    assert iso8608.bump_profile is road_source.bump_profile
