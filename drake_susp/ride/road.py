@@ -81,7 +81,7 @@ _ALIASES = {"bumpy": "bumps"}
 _DEFAULTS = {
     "bump": dict(height_m=0.080, length_m=0.5),
     "bumps": dict(height_m=0.050, length_m=0.5, spacing_m=3.0, count=5),
-    "sine": dict(amplitude_m=0.040),
+    "sine": dict(amplitude_m=0.040, start_m=0.0),
     "step": dict(height_m=0.050, length_m=0.0),
     "ramp": dict(height_m=0.050, length_m=1.0),
 }
