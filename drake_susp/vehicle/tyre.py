@@ -151,15 +151,25 @@ def tyre_radial_force(deflection_m, deflection_rate_mps, params, unilateral=True
     return f if _value(f) >= 0.0 else 0.0 * f
 
 
+def _wheel_geometry(wheel):
+    """(p_BWo_B, unit spin axis) as arrays, computed once per TyreWheel."""
+    g = wheel.__dict__.get("_geometry")
+    if g is None:
+        a = np.asarray(wheel.spin_axis_B, float)
+        g = (np.asarray(wheel.p_BWo_B, float), a / np.linalg.norm(a))
+        object.__setattr__(wheel, "_geometry", g)
+    return g
+
+
 def tyre_wrench(wheel, X_WB, V_WB, road_z, road_zdot):
     """(p_BC_B [m], F [N], in_contact) of ``wheel`` with body pose X_WB and
     spatial velocity V_WB (world frame): the force is F·z applied to the
     body at its point coincident with the contact point C."""
     R = X_WB.rotation().matrix()
     p_WBo = X_WB.translation()
-    p_WWo = p_WBo + R @ np.asarray(wheel.p_BWo_B, float)
-    a_B = np.asarray(wheel.spin_axis_B, float)
-    a_W = R @ (a_B / np.linalg.norm(a_B))
+    p_BWo_B, a_B = _wheel_geometry(wheel)
+    p_WWo = p_WBo + R @ p_BWo_B
+    a_W = R @ a_B
     contact = thin_disc_contact(p_WWo, a_W, road_z, wheel.params.unloaded_radius_m)
     p_BoC_W = contact.p_WC - p_WBo
     w, v = V_WB.rotational(), V_WB.translational()
@@ -199,6 +209,10 @@ def TyreForceSystem_(T):
             if isinstance(wheels, TyreWheel):
                 wheels = [wheels]
             self._wheels = tuple(wheels)
+            self._indices = [BodyIndex(w.body_index) for w in self._wheels]
+            self._Force = ExternallyAppliedSpatialForce_[T]
+            self._Spatial = SpatialForce_[T]
+            self._zero = np.zeros(3)
             n = len(self._wheels)
             if n == 0:
                 raise UsageError("TyreForceSystem: no wheels")
@@ -241,12 +255,11 @@ def TyreForceSystem_(T):
 
         def CalcSpatialForces(self, context, output):
             out = []
-            zero = np.zeros(3)
-            for w, (p_BC_B, force, _) in zip(self._wheels, self._cache.Eval(context)):
-                f = ExternallyAppliedSpatialForce_[T]()
-                f.body_index = BodyIndex(w.body_index)
+            for index, (p_BC_B, force, _) in zip(self._indices, self._cache.Eval(context)):
+                f = self._Force()
+                f.body_index = index
                 f.p_BoBq_B = p_BC_B
-                f.F_Bq_W = SpatialForce_[T](zero * force, force * _Z)
+                f.F_Bq_W = self._Spatial(self._zero + 0.0 * force, force * _Z)
                 out.append(f)
             output.set_value(out)
 
