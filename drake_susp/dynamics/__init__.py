@@ -6,6 +6,7 @@ Submodules (blocks configured by dataclasses, LeafSystems with named ports):
     stops         bump and rebound stops;
     log           fixed-rate logging, SimulationLog, log.csv / log.json;
     metrics       ISO 2631-1 comfort, settling, travel, tyre load, lift-off;
+    timestep      k/m against (2/dt)^2 before a fixed-step run;
     vehicle_ride  ride simulation of the Kunchev-Pavlov vehicle models.
 
 Docs: docs/dynamics.md.

@@ -84,3 +84,15 @@ def test_stop_system_force_balance(kind, sign):
         assert m * a == pytest.approx(-m * g + sign * (k * e + k3 * e**3), rel=1e-9, abs=1e-9)
         assert sys.GetOutputPort("stop_force_N").Eval(
             sys.GetMyContextFromRoot(ctx))[0] == pytest.approx(k * e + k3 * e**3, abs=1e-6)
+
+
+def test_time_step_check_names_the_stiffest_element():
+    from drake_susp.core.errors import UsageError
+    from drake_susp.dynamics.timestep import check_time_step
+
+    els = [("spring", 2e4, 300.0), ("tyre", 2e5, 40.0)]   # tyre: omega = 70.7 rad/s
+    assert check_time_step(1e-3, els) == pytest.approx(2 / np.sqrt(5000.0))
+    with pytest.raises(UsageError, match="tyre"):
+        check_time_step(0.03, els)
+    with pytest.raises(UsageError, match="dt"):
+        check_time_step(-1.0, els)
