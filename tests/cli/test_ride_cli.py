@@ -50,3 +50,17 @@ def test_unwritable_output_folder(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert code == 2 and "file" in err and len(err.splitlines()) == 1
     assert blocker.read_text() == "keep"
+
+
+def test_same_seed_same_log_bytes(tmp_path):
+    runs = []
+    for k in range(2):
+        out = tmp_path / f"run{k}"
+        assert main(["ride", "quarter_car", "--seed", "4", "--duration", "0.5", "--out",
+                     str(out), "--quiet", "--no-plots"]) == 0
+        runs.append((out / "log.csv").read_bytes())
+    assert runs[0] == runs[1]
+    meta = [json.loads((tmp_path / f"run{k}" / "log.json").read_text()) for k in range(2)]
+    for m in meta:
+        m.pop("wall_time_s")
+    assert meta[0] == meta[1]
