@@ -6,6 +6,7 @@ import numpy as np
 
 from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+from drake_susp.core.errors import UsageError
 
 __all__ = ["add_parser", "run"]
 
@@ -43,14 +44,14 @@ def run(args):
     heave = 0.0
     if args.roll is not None:
         if args.travel is not None or args.mode is not None:
-            raise ValueError("--roll prescribes roll at constant heave; do not combine it "
+            raise UsageError("--roll prescribes roll at constant heave; do not combine it "
                              "with --travel or --mode")
         mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
         if not np.isfinite(args.heave):
-            raise ValueError(f"--heave {args.heave}: expected a finite number [mm]")
+            raise UsageError(f"--heave {args.heave}: expected a finite number [mm]")
         heave = args.heave * 1e-3
     elif args.heave:
-        raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
+        raise UsageError("--heave sets the ride height of a --roll sweep; for a heave sweep "
                          "use --mode heave --travel ...")
     else:
         mode = args.mode or "parallel"
@@ -78,14 +79,8 @@ def _write_kinematics_outputs(args, model, mode, result, tmp):
     if args.csv:
         write_columns_csv(result.columns, tmp[args.csv])
     if args.plot:
-        from drake_susp.viz.kinematics_plots import plot_axle_figure, plot_kc_panels
-        title = f"{model.spec.name} ({mode})"
-        if model.spec.template == "rigid_axle":
-            plot_axle_figure(result.columns, tmp[args.plot], title=title,
-                             x={"roll": "roll_deg", "opposite": "roll_deg",
-                                "heave": "heave_mm"}.get(mode, "left_travel_mm"))
-        else:
-            plot_kc_panels(result.columns, tmp[args.plot], title=title, x=result.parameter)
+        from drake_susp.viz.kinematics_plots import plot_sweep
+        plot_sweep(result, tmp[args.plot])
     if args.html:
         from drake_susp.viz.animation import WriteSweepAnimationHtml
         ground = {n: p for n, p in model.body_points["ground"].items()}

@@ -80,12 +80,13 @@ def run(args):
     extra = {"summary.json": lambda p: p.write_text(
         json.dumps(to_jsonable(summary), indent=2, sort_keys=True) + "\n")}
     if not args.no_plots:
-        from drake_susp.viz.log_plots import plot_log_panels, ride_panels, save_figure
+        from drake_susp.viz.log_plots import plot_log_panels, ride_panels
+        from drake_susp.viz.modal_plots import save_figure
 
         panels, scales = ride_panels(res.wheels)
         fig = plot_log_panels(res.log, panels, f"{args.vehicle}: {road.text}, "
                                                f"{args.speed:g} m/s ({args.model})", scales)
-        extra["ride.png"] = lambda p: save_figure(fig, p)
+        extra["ride.png"] = lambda p: save_figure(fig, p, fmt="png")   # p is staged
     WriteSimulationLog(res.log, out, extra)
     m = res.metrics
     print(f"{args.vehicle}: {res.log.t_s.size} samples at {args.rate:g} Hz -> {out}/log.csv")

@@ -9,7 +9,7 @@ log (body accelerations, suspension travel, tyre forces, road).
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["plot_log_panels", "ride_panels", "save_figure"]
+__all__ = ["plot_log_panels", "ride_panels"]
 
 
 def plot_log_panels(log, panels, title=None, scales=None):
@@ -49,8 +49,3 @@ def ride_panels(wheels):
     scales.update({f"road_z_{w}_m": 1e3 for w in wheels})
     scales.update({f"tyre_force_{w}_N": 1e-3 for w in wheels})
     return panels, scales
-
-
-def save_figure(fig, path):
-    """Write a figure to ``path`` (format from the suffix); 120 dpi."""
-    fig.savefig(str(path), dpi=120)
