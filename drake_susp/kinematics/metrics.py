@@ -59,8 +59,12 @@ __all__ = [
     "screw_axis",
     "front_view_instant_centre",
     "side_view_instant_centre",
+    "point_velocity",
+    "contact_point_rate",
     "roll_centre_height",
+    "centre_line_height",
     "roll_centre_height_symmetric",
+    "swing_arm_lengths",
     # rotations
     "rotation_from_rpy",
     "rpy_from_rotation",
@@ -73,6 +77,9 @@ __all__ = [
     "anti_geometry_angle",
     "anti_dive_percent",
     "anti_squat_percent",
+    "anti_tangent",
+    "anti_percent",
+    "pitch_centre",
 ]
 
 _Z = np.array([0.0, 0.0, 1.0])
@@ -353,53 +360,158 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     return point, direction, _scalar_out(pitch)
 
 
-def _axis_meets_plane(omega, v_W, W, k, tol):
-    point, u, _ = screw_axis(omega, v_W, W)
-    W = np.broadcast_to(_vec(W, "W"), point.shape)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = (W[..., k] - point[..., k]) / u[..., k]
-    ok = np.abs(u[..., k]) > tol
-    X = point + t[..., None] * u
-    X[..., k] = W[..., k]                     # exact, no round-off
-    return np.where(ok[..., None] & np.isfinite(point), X, np.nan)
-
-
 def front_view_instant_centre(omega, v_W, W, tol=1e-12):
-    """Front-view instant centre (FVIC) [m]: where the carrier's screw axis
-    meets the transverse plane ``x = W_x``.
+    """Front-view instant centre (FVIC) [m]: the point of the transverse
+    plane ``x = W_x`` whose front-view (y, z) velocity vanishes,
+    ``FVIC = W + (0, -v_z/omega_x, v_y/omega_x)``.
 
-    ``omega``/``v_W``: twist of the wheel carrier relative to the body
-    (steering locked), with ``v_W`` the velocity of the carrier point at the
-    wheel centre ``W``.  Returns the full 3-vector (its ``x`` equals ``W_x``);
-    ``nan`` when the axis is parallel to the plane (``|u_x| <= tol``) or the
-    motion is a pure translation.
+    ``omega``/``v_W``: twist of the wheel carrier relative to the body per
+    unit wheel travel (steering locked), ``v_W`` the velocity of the carrier
+    point at the wheel centre ``W``.  Only ``omega_x`` is used: this is *not*
+    where the 3-D screw axis meets the plane (bump steer and caster change
+    tilt the screw axis, and that intersection can lie metres away).
+    ``nan`` when ``|omega_x| <= tol`` (parallel arms in front view).
     """
-    return _axis_meets_plane(omega, v_W, W, 0, tol)
+    w = _vec(omega, "omega")
+    v = _vec(v_W, "v_W")
+    W = _vec(W, "W")
+    w, v, W = np.broadcast_arrays(w, v, W)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        off = np.stack([np.zeros(w.shape[:-1]), -v[..., 2] / w[..., 0],
+                        v[..., 1] / w[..., 0]], axis=-1)
+    ok = np.abs(w[..., 0]) > tol
+    return np.where(ok[..., None], W + off, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
-    """Side-view instant centre (SVIC) [m]: where the carrier's screw axis
-    meets the longitudinal plane ``y = W_y``.  See
-    :func:`front_view_instant_centre`; ``nan`` when ``|u_y| <= tol``."""
-    return _axis_meets_plane(omega, v_W, W, 1, tol)
+    """Side-view instant centre (SVIC) [m]: the point of the longitudinal
+    plane ``y = W_y`` whose side-view (x, z) velocity vanishes,
+    ``SVIC = W + (v_z/omega_y, 0, -v_x/omega_y)`` (``omega_y`` alone; see
+    :func:`front_view_instant_centre`).  ``nan`` when ``|omega_y| <= tol``."""
+    w = _vec(omega, "omega")
+    v = _vec(v_W, "v_W")
+    W = _vec(W, "W")
+    w, v, W = np.broadcast_arrays(w, v, W)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        off = np.stack([v[..., 2] / w[..., 1], np.zeros(w.shape[:-1]),
+                        -v[..., 0] / w[..., 1]], axis=-1)
+    ok = np.abs(w[..., 1]) > tol
+    return np.where(ok[..., None], W + off, np.nan)
 
 
-def roll_centre_height(C, fvic, z_g):
-    """Kinematic roll-centre height above ground [m] of a symmetric axle.
+def point_velocity(omega, v_W, W, P):
+    """Velocity of the carrier point at ``P``: ``v_W + omega x (P - W)``
+    (same rate unit as the twist, e.g. m per m of wheel travel)."""
+    return _vec(v_W, "v_W") + np.cross(_vec(omega, "omega"), _vec(P, "P") - _vec(W, "W"))
 
-    The front-view line (YZ projection) from the contact point ``C`` through
-    the FVIC is intersected with the vehicle centre plane ``y = 0``; for a
-    left/right symmetric axle both sides' lines cross there.  Returns
-    ``z(y=0) - z_g``; ``nan`` when the line is parallel to the centre plane
-    or the FVIC is ``nan`` (parallel links: use the limit yourself).
+
+def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
+    """Rate ``dC/ds`` [m/m] of the rigid-tyre contact point of
+    :func:`contact_point` (the geometric point on the ground, not a material
+    point), by the chain rule on ``C = W + t d``, ``t = (z_g - W_z)/d_z``.
+
+    ``v_W`` = dW/ds; ``da_ds`` = d(a_hat)/ds (``omega x a_hat``);
+    ``dzg_ds`` the ground-height rate (scalar or (N,); ``v_W[z]`` on a rig
+    whose wheel pad follows the wheel, so that ``dC_z = dz_g``).
+    """
+    a = _vec(a_hat, "a_hat")
+    da = _vec(da_ds, "da_ds")
+    v = _vec(v_W, "v_W")
+    W = _vec(W, "W")
+    p = _Z - _dot(a, _Z)[..., None] * a
+    dp = -da[..., 2][..., None] * a - a[..., 2][..., None] * da
+    n = _norm(p)[..., None]
+    u = p / n
+    d, dd = -u, -(dp - u * _dot(u, dp)[..., None]) / n
+    gap = np.asarray(z_g, dtype=float) - W[..., 2]
+    dgap = np.asarray(dzg_ds, dtype=float) - v[..., 2]
+    t = gap / d[..., 2]
+    dt = (dgap * d[..., 2] - gap * dd[..., 2]) / d[..., 2] ** 2
+    return v + np.asarray(dt)[..., None] * d + np.asarray(t)[..., None] * dd
+
+
+def roll_centre_height(C, dC_ds):
+    """Kinematic roll-centre height above ground [m] from the contact point.
+
+    The line through ``C`` perpendicular to C's front-view velocity
+    ``(dC_y, dC_z)`` crosses the vehicle centre plane ``y = 0`` at
+    ``h = y_C*dC_y/dC_z`` above ``C`` (the ground), with ``dC_y/dC_z`` the
+    half-track change rate.  The same for both sides of a symmetric axle.
+    ``nan`` when ``dC_z = 0``.
     """
     C = _vec(C, "C")
-    F = _vec(fvic, "fvic")
+    dC = _vec(dC_ds, "dC_ds")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        h = C[..., 1] * dC[..., 1] / dC[..., 2]
+    return _scalar_out(np.where(np.isfinite(h), h, np.nan))
+
+
+def centre_line_height(C, P, z_g):
+    """Height above ground [m] where the front-view (YZ) line from the
+    contact point ``C`` through ``P`` (e.g. the FVIC) crosses ``y = 0``:
+    the roll centre by the instant-centre route.  ``nan`` when the line is
+    parallel to the centre plane or ``P`` is ``nan``."""
+    C = _vec(C, "C")
+    F = _vec(P, "P")
     with np.errstate(invalid="ignore", divide="ignore"):
         z0 = C[..., 2] + (F[..., 2] - C[..., 2]) * (0.0 - C[..., 1]) / (F[..., 1] - C[..., 1])
         h = z0 - np.asarray(z_g, dtype=float)
-    h = np.where(np.isfinite(h), h, np.nan)
-    return _scalar_out(h)
+    return _scalar_out(np.where(np.isfinite(h), h, np.nan))
+
+
+def swing_arm_lengths(C, fvic, svic):
+    """Front- and side-view swing-arm lengths [m]: ``|FVIC_y - C_y|`` and
+    ``|SVIC_x - C_x|`` (``nan`` where the instant centre is at infinity)."""
+    C, F, S = _vec(C, "C"), _vec(fvic, "fvic"), _vec(svic, "svic")
+    return _scalar_out(np.abs(F[..., 1] - C[..., 1])), _scalar_out(np.abs(S[..., 0] - C[..., 0]))
+
+
+def anti_tangent(v_P, axle):
+    """``tan(theta)`` of the side-view force line from the velocity ``v_P``
+    of the point where the longitudinal force enters the carrier.
+
+    ``v_P``: velocity per unit wheel travel of the contact point as a
+    carrier point (outboard brakes or hub drive: torque reacted by the
+    carrier) or of the wheel centre (inboard brakes, chassis-mounted
+    differential: torque reacted by the chassis).  ``axle``: 'front' or
+    'rear'.  ``tan(theta) = +v_x/v_z`` at the front, ``-v_x/v_z`` at the rear:
+    positive when the point moves toward the vehicle's middle in bump, which
+    resists dive/lift/squat.  It equals ``tan`` of
+    :func:`anti_geometry_angle` of the line to the SVIC.
+    """
+    v = _vec(v_P, "v_P")
+    eps = {"front": 1.0, "rear": -1.0}.get(axle)
+    if eps is None:
+        raise ValueError("axle must be 'front' or 'rear'")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return _scalar_out(eps * v[..., 0] / v[..., 2])
+
+
+def anti_percent(share, tan_theta, wheelbase, cg_height):
+    """Anti-dive / anti-lift / anti-squat [%]: ``100*share*tan(theta)*L/h``.
+
+    ``share``: this axle's share of the braking (or drive) force (0..1);
+    ``tan_theta`` from :func:`anti_tangent`; ``wheelbase`` L [m];
+    ``cg_height`` h [m] above ground.  100 % means the suspension carries the
+    whole longitudinal load transfer of the axle without deflecting.
+    """
+    b, t, L, h = (np.asarray(a, dtype=float) for a in (share, tan_theta, wheelbase, cg_height))
+    return _scalar_out(100.0 * b * t * L / h)
+
+
+def pitch_centre(C_f, tan_f, C_r, tan_r):
+    """Pitch centre [m] (x, z) of a vehicle: where the front and rear
+    side-view force lines cross.  ``C_f``/``C_r``: front and rear points the
+    lines start from (contact points or wheel centres) [m]; ``tan_f``,
+    ``tan_r`` from :func:`anti_tangent` (the front line rises rearward, the
+    rear line forward).  ``nan`` for parallel lines."""
+    Cf, Cr = _vec(C_f, "C_f"), _vec(C_r, "C_r")
+    tf, tr = np.asarray(tan_f, float), np.asarray(tan_r, float)
+    # z = Cf_z + tf*(Cf_x - x) = Cr_z + tr*(x - Cr_x)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        x = (Cf[..., 2] - Cr[..., 2] + tf * Cf[..., 0] + tr * Cr[..., 0]) / (tf + tr)
+    z = Cf[..., 2] + tf * (Cf[..., 0] - x)
+    return np.stack([x, z], axis=-1)
 
 
 def roll_centre_height_symmetric(track, y_ic, z_ic):

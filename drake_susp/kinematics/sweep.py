@@ -80,7 +80,8 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     columns = {parameter: values * scale}
     named = probe.view(raw)
     derived = _axle_columns(named, spec.guided.wheels) if axle else \
-        _corner_columns(named, spec, model, steer=mode == "steer")
+        _corner_columns(named, spec, model, steer=mode == "steer",
+                        params=np.concatenate([[0.0], values]))
     columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
     raw = {k: v[1:] for k, v in raw.items()}
     columns["residual_m"] = raw["residual"]
@@ -239,7 +240,7 @@ class SpringLengthRow:
         return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
 
 
-def _corner_columns(raw, spec, model, steer=False):
+def _corner_columns(raw, spec, model, steer=False, params=None):
     """K&C columns of an independent corner.  In a steer sweep the tangent
     is per unit rack travel: the travel gradients, motion ratios and instant
     centres are replaced by the steer gradients."""
@@ -258,6 +259,8 @@ def _corner_columns(raw, spec, model, steer=False):
     cols = {}
     cols["camber_deg"] = km.camber(a) * _DEG
     cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    cols["camber_change_deg"] = cols["camber_deg"] - cols["camber_deg"][i0]
+    cols["toe_change_deg"] = cols["toe_deg"] - cols["toe_deg"][i0]
     if steer:
         h = km.heading(a, sigma)
         cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
@@ -305,13 +308,73 @@ def _corner_columns(raw, spec, model, steer=False):
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols
+    cols.update(_centre_columns(omega, vW, W, a, da, C, z_g, spec.extra.get("vehicle")))
+    cols.update(_rate_columns(raw, spec, model, C, params))
+    return cols
+
+
+def _centre_columns(omega, vW, W, a, da, C, z_g, vehicle):
+    """Instant centres, roll centre, swing arms and anti-geometry
+    (conventions.md): FVIC from omega_x alone, SVIC from omega_y alone, the
+    roll centre from the contact point's front-view velocity."""
+    cols = {}
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
+    dC = km.contact_point_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
     cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["svic_x_mm"] = svic[:, 0] * 1e3
     cols["svic_z_mm"] = (svic[:, 2] - z_g) * 1e3
-    cols["roll_centre_height_mm"] = km.roll_centre_height(C, fvic, z_g) * 1e3
+    fv_arm, sv_arm = km.swing_arm_lengths(C, fvic, svic)
+    cols["fv_swing_arm_mm"] = fv_arm * 1e3
+    cols["sv_swing_arm_mm"] = sv_arm * 1e3
+    cols["roll_centre_height_mm"] = km.roll_centre_height(C, dC) * 1e3
+    if vehicle is None:
+        return cols
+    v_C = km.point_velocity(omega, vW, W, C)      # contact point as a carrier point
+    at = {"outboard": v_C, "inboard": vW}
+    tan_b = km.anti_tangent(at[vehicle.brakes], vehicle.axle)
+    tan_d = km.anti_tangent(at[vehicle.drive], vehicle.axle)
+    braking, drive = ("anti_dive", "anti_lift_drive") if vehicle.axle == "front" else \
+        ("anti_lift", "anti_squat")
+    cols["sv_brake_angle_deg"] = np.degrees(np.arctan(tan_b))
+    cols[f"{braking}_percent"] = km.anti_percent(vehicle.share("braking"), tan_b,
+                                                 vehicle.wheelbase, vehicle.cg_height)
+    if vehicle.share("drive") > 0:
+        cols["sv_drive_angle_deg"] = np.degrees(np.arctan(tan_d))
+        cols[f"{drive}_percent"] = km.anti_percent(vehicle.share("drive"), tan_d,
+                                                   vehicle.wheelbase, vehicle.cg_height)
+    return cols
+
+
+def _rate_columns(raw, spec, model, C, s):
+    """Wheel load, wheel rate (with the geometric term from the spring
+    preload), ride rate and mirrored-pair roll stiffness.  dMR/ds is the
+    second-order finite difference of the exact MR over the sweep points."""
+    elements = {f.name: f for f in spec.force_elements}
+    springs = [sp[0] for sp in model.springs if sp[5] == "spring"]
+    if not springs or s is None:
+        return {}
+    s_unique, inverse = np.unique(s, return_inverse=True)
+    load = np.zeros(len(s))
+    rate = np.zeros(len(s))
+    for name in springs:
+        f = elements[name]
+        force = f.stiffness * (raw[f"len_{name}"] - f.free_length)     # tension positive
+        MR = raw[f"rate_{name}"]
+        dMR = np.full(len(s), np.nan)
+        if len(s_unique) > 2:
+            MR_unique = np.zeros(len(s_unique))
+            MR_unique[inverse] = MR
+            dMR = np.gradient(MR_unique, s_unique, edge_order=2)[inverse]
+        load += force * MR
+        rate += km.wheel_rate(f.stiffness, MR, force, dMR)
+    cols = {"wheel_load_N": load, "wheel_rate_N_per_mm": rate * 1e-3}
+    vehicle = spec.extra.get("vehicle")
+    if vehicle is not None and vehicle.tyre_vertical_stiffness:
+        cols["ride_rate_N_per_mm"] = km.ride_rate(rate, vehicle.tyre_vertical_stiffness) * 1e-3
+    track = 2.0 * np.abs(C[:, 1])
+    cols["roll_stiffness_Nm_per_deg"] = km.roll_stiffness(track, rate) * np.pi / 180.0
     return cols
 
 

@@ -16,17 +16,19 @@ from drake_susp.core.geometry import frame_with_z, rotation_between, rs_arm_fram
 from drake_susp.suspension.spec import (FORCE_TYPES, LINK_TYPES, ForceElement, GuidedBody, Link,
                    MassElement, SuspensionSpec, Wheel)
 from drake_susp.core.units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix
+from drake_susp.suspension.extras import (ALIGNMENT_KEYS, parse_alignment, parse_bushings,
+                                          parse_vehicle)
 
 __all__ = ["load_suspension", "shipped_models", "resolve_model_path"]
 
 _TOP_KEYS = {"name", "template", "description", "source", "units", "axes", "side",
              "mobility", "hardpoints", "guided_body", "links", "force_elements",
-             "steering", "extends", "hardpoint_offsets"}
+             "steering", "extends", "hardpoint_offsets", "vehicle", "bushings"}
 _SOURCE_KEYS = {"citation", "choices", "licence"}
 _UNIT_KEYS = {"length", "inertia"}
 _GUIDED_KEYS = {"name", "origin", "wheels", "mass_elements", "kingpin",
                 "track_alteration_point"}
-_WHEEL_KEYS = {"side", "wheel_center", "spin_axis", "loaded_radius"}
+_WHEEL_KEYS = {"side", "wheel_center", "spin_axis", "loaded_radius", *ALIGNMENT_KEYS}
 _MASS_KEYS = {"name", "mass", "com", "inertia"}
 _LINK_KEYS = {"name", "type", "chassis", "guided", "mass", "com", "inertia", "steer",
               "top_mount"}
@@ -292,7 +294,11 @@ class _Parser:
             rack_direction=rack, description=str(raw.get("description", "")).strip(),
             citation=str(source.get("citation", "")).strip(),
             choices=str(source.get("choices", "")).strip(),
-            extra={"variant_of": raw.get("_variant_of")})
+            extra={"variant_of": raw.get("_variant_of"), **self.extras(raw, links)})
+
+    def extras(self, raw, links):
+        """Optional blocks (suspension.extras): vehicle data and bushings."""
+        return {"vehicle": parse_vehicle(self, raw), "bushings": parse_bushings(self, raw, links)}
 
     def guided_body(self, g):
         where = "guided_body"
@@ -309,7 +315,9 @@ class _Parser:
                 self.fail(f"{ww}.side", f"'{side}' is not 'left' or 'right'")
             sigma = 1.0 if side == "left" else -1.0
             c_name = self.point_name(self.require(w, "wheel_center", ww), f"{ww}.wheel_center")
-            a = self.T @ self.vector(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
+            a = parse_alignment(self, w, ww, sigma)
+            a = self.T @ self.vector(self.require(w, "spin_axis", ww), f"{ww}.spin_axis") \
+                if a is None else a
             if np.linalg.norm(a) < 1e-12:
                 self.fail(f"{ww}.spin_axis", "zero vector")
             a = a / np.linalg.norm(a)

@@ -229,29 +229,37 @@ def test_motion_ratio_sign(sweeps):
 # roll centre and front-view instant centre
 # --------------------------------------------------------------------------
 @pytest.mark.parametrize("name", ["macpherson_405", "five_link"])
-def test_roll_centre_symmetric_formula(models, sweeps, geo, name):
-    """h_RC = (t/2) z_IC/(t/2 - y_IC) with t/2 = sigma*C_y (C recomputed
-    from the pose), y_IC = sigma*fvic_y, z_IC = fvic_z above ground."""
+def test_roll_centre_symmetric_formula_at_design(models, sweeps, geo, name):
+    """At design (zero camber and toe) the contact point's front-view
+    velocity is perpendicular to C-FVIC, so the roll centre equals the
+    instant-centre construction h = (t/2) z_IC/(t/2 - y_IC), with t/2 =
+    sigma*C_y (C recomputed from the pose), y_IC = sigma*fvic_y, z_IC =
+    fvic_z above ground.  Off design the two differ by the contact point's
+    motion around the tyre (a few mm at full travel, see
+    test_instant_centres)."""
     model = models[name]
     res = sweeps(name)
     w = model.spec.guided.wheels[0]
-    t2 = w.sigma * _contact_points(model, geo, res.q)[:, 1] * 1e3
+    i = _mid(res.columns["travel_mm"])
+    t2 = w.sigma * _contact_points(model, geo, res.q[i:i + 1])[0, 1] * 1e3
     c = res.columns
-    y_ic, z_ic = w.sigma * c["fvic_y_mm"], c["fvic_z_mm"]
-    h = t2 * z_ic / (t2 - y_ic)
-    np.testing.assert_allclose(c["roll_centre_height_mm"], h, rtol=1e-9, atol=1e-9)
-    assert np.ptp(h) > 50.0      # the roll centre moves a lot over +-80 mm
+    y_ic, z_ic = w.sigma * c["fvic_y_mm"][i], c["fvic_z_mm"][i]
+    # rtol 1e-7: the assembled MacPherson design pose is ~1e-8 m off the
+    # printed points, so its camber and toe are ~1e-8 rad rather than 0.
+    np.testing.assert_allclose(c["roll_centre_height_mm"][i], t2 * z_ic / (t2 - y_ic),
+                               rtol=1e-7)
+    assert np.ptp(c["roll_centre_height_mm"]) > 50.0   # it moves a lot over +-80 mm
 
 
-@pytest.mark.parametrize("name", ["macpherson_405", "five_link"])
+@pytest.mark.parametrize("name", ["macpherson_405", "five_link", "double_wishbone"])
 @pytest.mark.parametrize("s_mm", [-50.0, 0.0, 50.0])
 def test_fvic_from_finite_difference_twist(models, geo, name, s_mm):
-    """The FVIC from the carrier twist obtained by central differences of
-    the solved poses (h = 0.1 mm): omega = vee(dR/ds R^T), v_W = dW/ds,
-    axis point W + omega x v/|omega|^2, cut with the plane x = W_x.
-    FD truncation ~h^2 relative; the FVIC lies metres away, hence 1e-5
-    relative to |FVIC - W|."""
-    model = models[name]
+    """The FVIC and SVIC from the carrier twist obtained by central
+    differences of the solved poses (h = 0.1 mm): omega = vee(dR/ds R^T),
+    v_W = dW/ds; the FVIC is the point of x = W_x whose (y, z) velocity
+    vanishes, W + (0, -v_z/w_x, v_y/w_x), the SVIC likewise.  FD truncation
+    ~h^2 relative, the centres lie metres away: 1e-5 of |IC - W|."""
+    model = models[name] if name in models else MakeSuspensionModel(name)
     h = 1e-4
     s = s_mm * 1e-3
     res = RunKinematicSweep(model, np.array([s - h, s, s + h]))
@@ -262,14 +270,14 @@ def test_fvic_from_finite_difference_twist(models, geo, name, s_mm):
     dR = (X[2, :3, :3] - X[0, :3, :3]) / (2 * h)
     omega = geo.vee(dR @ X[1, :3, :3].T)
     v = (Wp[2] - Wp[0]) / (2 * h)
-    P = Wp[1] + np.cross(omega, v) / (omega @ omega)
-    u = omega / np.linalg.norm(omega)
-    F = P + u * (Wp[1][0] - P[0]) / u[0]
+    F = Wp[1] + np.array([0.0, -v[2] / omega[0], v[1] / omega[0]])
+    S = Wp[1] + np.array([v[2] / omega[1], 0.0, -v[0] / omega[1]])
     z_g = Wp[1][2] - w.loaded_radius
-    got = np.array([Wp[1][0], res.columns["fvic_y_mm"][1] * 1e-3,
-                    res.columns["fvic_z_mm"][1] * 1e-3 + z_g])
-    dist = np.linalg.norm(F - Wp[1])
-    assert np.linalg.norm(got - F) <= 1e-5 * dist
+    c = res.columns
+    got_f = np.array([Wp[1][0], c["fvic_y_mm"][1] * 1e-3, c["fvic_z_mm"][1] * 1e-3 + z_g])
+    got_s = np.array([c["svic_x_mm"][1] * 1e-3, Wp[1][1], c["svic_z_mm"][1] * 1e-3 + z_g])
+    assert np.linalg.norm(got_f - F) <= 1e-5 * np.linalg.norm(F - Wp[1])
+    assert np.linalg.norm(got_s - S) <= 1e-5 * np.linalg.norm(S - Wp[1])
 
 
 # --------------------------------------------------------------------------

@@ -244,6 +244,75 @@ def test_instant_centres_of_known_axis():
     assert fv[0] == W[0] and sv[1] == W[1]
 
 
+def test_instant_centres_of_a_screw_use_one_rate_component():
+    """With a pitch (bump steer, caster change) the screw axis misses the
+    instant centres: the FVIC is the point of x = W_x whose (y, z) velocity
+    vanishes, whatever omega_y and omega_z are; likewise the SVIC."""
+    rng = np.random.default_rng(3)
+    W = np.array([0.05, 0.8, 0.3])
+    for _ in range(20):
+        w = rng.normal(size=3)
+        v = rng.normal(size=3)
+        fv = m.front_view_instant_centre(w, v, W)
+        sv = m.side_view_instant_centre(w, v, W)
+        assert fv[0] == W[0] and sv[1] == W[1]
+        v_fv = v + np.cross(w, fv - W)
+        v_sv = v + np.cross(w, sv - W)
+        np.testing.assert_allclose(v_fv[1:], 0.0, atol=1e-12)
+        np.testing.assert_allclose(v_sv[[0, 2]], 0.0, atol=1e-12)
+        # omega_y, omega_z do not move the FVIC; omega_x, omega_z not the SVIC
+        w2 = w * np.array([1.0, 0.0, 0.0]) + np.array([0.0, 5.0, -3.0])
+        np.testing.assert_allclose(m.front_view_instant_centre(w2, v, W), fv, atol=1e-12)
+        w3 = w * np.array([0.0, 1.0, 0.0]) + np.array([4.0, 0.0, 2.0])
+        np.testing.assert_allclose(m.side_view_instant_centre(w3, v, W), sv, atol=1e-12)
+    # a screw with pitch: the axis meets x = W_x elsewhere
+    u = np.array([1.0, 0.2, 0.1]) / np.linalg.norm([1.0, 0.2, 0.1])
+    Q0 = np.array([0.3, 0.1, 0.2])
+    w = 1.5 * u
+    v = np.cross(w, W - Q0) + 0.3 * w
+    axis_point = Q0 + u * (W[0] - Q0[0]) / u[0]
+    assert np.linalg.norm(m.front_view_instant_centre(w, v, W) - axis_point) > 0.05
+
+
+def test_contact_point_rate_is_the_derivative_of_the_contact_point():
+    """dC/ds from contact_point_rate against central differences of
+    contact_point along a smooth path W(s), a(s), z_g(s)."""
+    def path(s):
+        g, d = 0.02 + 0.3 * s, -0.03 + 0.5 * s ** 2
+        a = np.array([np.cos(g) * np.sin(d), np.cos(g) * np.cos(d), -np.sin(g)])
+        W = np.array([0.01 + 0.2 * s, 0.75 + 0.1 * s - 0.4 * s ** 2, 0.3 + s])
+        return W, a, 0.02 + 0.7 * s
+    for s in (-0.06, 0.0, 0.05):
+        h = 1e-6
+        W, a, zg = path(s)
+        (Wp, ap, zp), (Wm, am, zm) = path(s + h), path(s - h)
+        fd = (m.contact_point(Wp, ap, zp) - m.contact_point(Wm, am, zm)) / (2 * h)
+        dC = m.contact_point_rate(W, a, zg, (Wp - Wm) / (2 * h), (ap - am) / (2 * h), 0.7)
+        np.testing.assert_allclose(dC, fd, atol=1e-8)
+
+
+def test_anti_tangent_equals_the_line_to_the_svic():
+    """For a carrier rotating about an SVIC, the velocity route and the
+    line-angle route give the same tan(theta), front and rear."""
+    C = np.array([1.3, 0.8, 0.0])
+    for axle, dx in (("front", -3.0), ("rear", 3.0)):
+        S = C + np.array([dx, 0.0, 0.4])
+        w = np.array([0.0, np.sign(dx) * 0.3, 0.0])      # C moves up in bump
+        v_C = np.cross(w, C - S)
+        assert v_C[2] > 0
+        np.testing.assert_allclose(m.anti_tangent(v_C, axle),
+                                   np.tan(m.anti_geometry_angle(C, S, axle)), rtol=1e-12)
+        assert m.anti_tangent(v_C, axle) > 0
+    # 100 % when the line passes through the CG height at the other axle
+    L, h = 2.6, 0.5
+    assert np.isclose(m.anti_percent(1.0, h / L, L, h), 100.0)
+    # pitch centre of two lines with known crossing
+    Cf, Cr = np.array([1.3, 0.8, 0.0]), np.array([-1.3, 0.8, 0.0])
+    P = m.pitch_centre(Cf, 0.2, Cr, 0.3)
+    np.testing.assert_allclose(P, [(0.3 * -1.3 + 0.2 * 1.3) / 0.5 + 0.0, 0.2 * (1.3 - P[0])])
+    np.testing.assert_allclose(P[1], 0.3 * (P[0] + 1.3))
+
+
 def line_intersect_2d(p1, p2, q1, q2):
     A = np.column_stack([p2 - p1, q1 - q2])
     t = np.linalg.solve(A, q1 - p1)
@@ -273,21 +342,24 @@ def test_double_wishbone_fvic_and_roll_centre():
 
     z_g = 0.0
     C = m.contact_point(W, Y, z_g)
-    h1 = m.roll_centre_height(C, fv, z_g)
+    h1 = m.centre_line_height(C, fv, z_g)
+    # contact-point route: its front-view velocity on a pad that follows the wheel
+    dC = m.contact_point_rate(W, Y, z_g, v_W, np.cross(omega, Y), v_W[2])   # pad follows
+    h5 = m.roll_centre_height(C, dC)
     h2 = m.roll_centre_height_symmetric(2 * C[1], fv[1], fv[2] - z_g)
     # crossing of left line and the mirrored right line
     rc = line_intersect_2d(C[1:], fv[1:], (C @ MIRROR)[1:], (fv @ MIRROR)[1:])
     assert abs(rc[0]) < 1e-12
-    np.testing.assert_allclose([h1, h2], rc[1], rtol=1e-12)
+    np.testing.assert_allclose([h1, h2, h5], rc[1], rtol=1e-12)
     # the same for the right corner and a raised ground
     z_g = 0.05
     Wr, fvr = W @ MIRROR, fv @ MIRROR
     Cr = m.contact_point(Wr, -Y, z_g)
-    h3 = m.roll_centre_height(Cr, fvr, z_g)
+    h3 = m.centre_line_height(Cr, fvr, z_g)
     h4 = m.roll_centre_height_symmetric(2 * abs(Cr[1]), -1 * fvr[1], fvr[2] - z_g)
     np.testing.assert_allclose(h3, h4, rtol=1e-12)
     # vectorised
-    hv = m.roll_centre_height(np.array([C, Cr]), np.array([fv, fvr]), np.array([0.0, z_g]))
+    hv = m.centre_line_height(np.array([C, Cr]), np.array([fv, fvr]), np.array([0.0, z_g]))
     np.testing.assert_allclose(hv, [h1, h3])
 
 

@@ -102,3 +102,18 @@ force_elements:
      point: shock_link, damping: 12000.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+# Vehicle data (Chrono's generic vehicle, Vehicle_MultiLinks.json; this
+# corner taken as the driven rear axle): wheelbase 2.5 m, CG height 0.759 m
+# (chassis COM z 0.213 m + suspension location 0.21 m + tyre radius
+# 0.3099 m + wheel centre 0.026 m of the double wishbone corner); brake
+# balance 0.65 front, outboard brakes, rear drive through half shafts
+# (inboard): our choices.  Tyre: Chrono's generic Fiala, 310000 N/m.
+vehicle:
+  axle: rear
+  wheelbase: 2.5
+  cg_height: 0.759
+  brake_front_share: 0.65
+  drive_front_share: 0.0
+  brakes: outboard
+  drive: inboard
+  tyre_vertical_stiffness: 310000.0

@@ -81,3 +81,16 @@ force_elements:
   - {name: top_mount_torque, type: torsional_spring, link: strut, stiffness: 90.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+# Vehicle data (not in the paper; our choices for a Peugeot 405, front-wheel
+# drive): wheelbase 2669 mm (manufacturer's figure), CG height 550 mm,
+# brake balance 0.70 front, outboard disc brakes, drive through half shafts
+# (inboard), tyre vertical stiffness 200 N/mm (195/65 R15 class).
+vehicle:
+  axle: front
+  wheelbase: 2669.0
+  cg_height: 550.0
+  brake_front_share: 0.70
+  drive_front_share: 1.0
+  brakes: outboard
+  drive: inboard
+  tyre_vertical_stiffness: 200.0
