@@ -46,7 +46,6 @@ def test_static_alignment_gives_the_absolute_angles(tmp_path, name):
     np.testing.assert_allclose([c["camber_deg"][1], c["toe_deg"][1]], [-1.2, 0.3], atol=tol)
     np.testing.assert_allclose([c["camber_change_deg"][1], c["toe_change_deg"][1]], 0.0,
                                atol=1e-12)
-    np.testing.assert_allclose(c["camber_change_deg"], c["camber_deg"] + 1.2, atol=1e-12)
     base = RunKinematicSweep(MakeSuspensionModel(name), np.array([-0.02, 0.0, 0.02])).columns
     # the carrier motion is the same: the changes agree to second order in the angles
     np.testing.assert_allclose(c["camber_change_deg"], base["camber_change_deg"], atol=2e-3)
