@@ -1,5 +1,7 @@
 """Helpers shared by the subcommand modules: range options and limits."""
 
+import sys
+
 import numpy as np
 
 __all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL"]
@@ -11,8 +13,12 @@ MAX_POINTS = 1_000_001
 RANGE_OPTIONS = ("--travel", "--roll")
 
 
-def parse_range(text, what="travel"):
-    """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array."""
+def parse_range(text, what="travel", note=None):
+    """'a:b:step' (or 'a:b' with step 1) -> numpy array from a to b inclusive.
+
+    When the step does not divide b - a, the range still closes at b with a
+    shorter last step, and ``note(message)`` (default: print to stderr)
+    says so."""
     parts = text.split(":")
     try:
         nums = [float(p) for p in parts]
@@ -32,7 +38,16 @@ def parse_range(text, what="travel"):
     n = int(np.floor(span + 1e-9)) + 1
     if n > MAX_POINTS:
         raise ValueError(f"--{what} '{text}': {n} points is too many")
-    return a + h * np.arange(n)
+    values = a + h * np.arange(n)
+    if abs(b - values[-1]) <= 1e-9 * h:
+        values[-1] = b                              # round-off: end exactly at b
+    elif b - values[-1] > 1e-9 * h:
+        last = b - values[-1]
+        values = np.append(values, b)
+        message = (f"note: --{what} {text}: the step does not divide the range; the last "
+                   f"step is {last:.6g} so that the range ends at {b:g}")
+        (note or (lambda m: print(m, file=sys.stderr)))(message)
+    return values
 
 
 def join_range_options(argv):

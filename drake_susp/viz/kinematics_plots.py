@@ -35,7 +35,7 @@ Panel = namedtuple("Panel", ["label", "curves"])
 
 KC_PANELS = (
     Panel("Camber [deg]", (("camber_deg", None),)),
-    Panel("Toe (bump steer) [deg]", (("toe_deg", None),)),
+    Panel("Toe [deg] (toe-in +)", (("toe_deg", None),)),
     Panel("Caster [deg]", (("caster_deg", None),)),
     Panel("Kingpin inclination [deg]", (("kpi_deg", None),)),
     Panel("Half-track change [mm]", (("half_track_change_mm", None),)),
@@ -43,9 +43,15 @@ KC_PANELS = (
     Panel("Ground offset [mm]", (("scrub_radius_mm", "scrub radius"),
                                  ("kingpin_offset_mm", "kingpin offset"))),
     Panel("Mechanical trail [mm]", (("trail_mm", None),)),
-    Panel("Motion ratio [-]", (("spring_motion_ratio", "spring"),
-                               ("damper_motion_ratio", "damper"))),
+    Panel("Motion ratio dl/ds [-] (< 0: shortens in bump)",
+          (("spring_motion_ratio", "spring"), ("damper_motion_ratio", "damper"))),
     Panel("Roll-centre height [mm]", (("roll_centre_height_mm", None),)),
+    Panel("Anti-geometry [%]", (("anti_dive_percent", "anti-dive"),
+                                ("anti_lift_percent", "anti-lift (braking)"),
+                                ("anti_lift_drive_percent", "anti-lift (drive)"),
+                                ("anti_squat_percent", "anti-squat"))),
+    Panel("Wheel / ride rate [N/mm]", (("wheel_rate_N_per_mm", "wheel rate"),
+                                       ("ride_rate_N_per_mm", "ride rate"))),
 )
 """Panels of :func:`plot_kc_panels`, in reading order."""
 
@@ -87,6 +93,12 @@ def _present_panels(columns, panels):
     return present
 
 
+#: A characteristic that varies less than this (in its column's unit: mm,
+#: deg, ...) over the sweep is drawn as constant on a span of 1 unit, so that
+#: round-off (1e-16) is not autoscaled into a curve.
+CONSTANT_SPAN = 1e-6
+
+
 def _draw_panel(ax, x, x_label, label, curves, x_vertical):
     """Draw one panel; ``x_vertical`` puts the sweep variable on the y axis."""
     for legend, values in curves:
@@ -94,6 +106,12 @@ def _draw_panel(ax, x, x_label, label, curves, x_vertical):
         ax.plot(*xy, marker=".", markersize=3, linewidth=1.2, label=legend)
     ax.set_xlim(ax.get_xlim())  # freeze the data limits: the zero lines
     ax.set_ylim(ax.get_ylim())  # mark 0 only when it is in range
+    data = np.concatenate([v[np.isfinite(v)] for _, v in curves])
+    if data.size and np.ptp(data) < CONSTANT_SPAN:
+        mid = 0.0 if np.max(np.abs(data)) < CONSTANT_SPAN else float(np.mean(data))
+        (ax.set_xlim if x_vertical else ax.set_ylim)(mid - 0.5, mid + 0.5)
+        ax.text(0.5, 0.92, f"constant {mid:.6g} (varies < {CONSTANT_SPAN:g})",
+                transform=ax.transAxes, ha="center", fontsize="small", color="0.3")
     ax.axhline(0.0, color="0.6", linewidth=0.6)
     ax.axvline(0.0, color="0.6", linewidth=0.6)
     ax.grid(True, linewidth=0.4, alpha=0.6)
@@ -145,10 +163,12 @@ def _save_panel_figure(columns, panels, x_name, path, *, title, ncols,
 def plot_kc_panels(columns, path, title=None, x="travel_mm"):
     """Write the K&C test-rig panel figure of an independent-suspension sweep.
 
-    Panels (those present): camber, toe (bump steer), caster, KPI [deg];
+    Panels (those present): camber, toe, caster, KPI [deg];
     half-track change, wheel-centre recession dx, scrub radius / kingpin
-    offset, trail [mm]; spring / damper motion ratio [-]; roll-centre height
-    [mm].  Adams/Car convention: the sweep variable ``x`` (default wheel
+    offset, trail [mm]; spring / damper motion ratio dl/ds [-] (negative
+    when the element shortens in bump); roll-centre height [mm];
+    anti-geometry [%]; wheel and ride rate [N/mm].  A characteristic that
+    varies by less than ``CONSTANT_SPAN`` is drawn flat on a 1-unit span.  Adams/Car convention: the sweep variable ``x`` (default wheel
     travel [mm], bump positive) is on the vertical axis of every panel.
 
     Args:
@@ -164,7 +184,11 @@ def plot_kc_panels(columns, path, title=None, x="travel_mm"):
         ValueError: ``x`` missing / all-NaN, no panel column present, or
             lengths differ.
     """
-    return _save_panel_figure(columns, KC_PANELS, x, path, title=title,
+    panels = KC_PANELS
+    if x == "rack_travel_mm":       # a steer sweep: toe against rack travel is not bump steer
+        panels = tuple(p._replace(label="Toe [deg] (toe-in +) vs rack travel")
+                       if p.curves[0][0] == "toe_deg" else p for p in panels)
+    return _save_panel_figure(columns, panels, x, path, title=title,
                               ncols=4, x_vertical=True)
 
 

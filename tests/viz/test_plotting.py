@@ -122,3 +122,17 @@ def test_failed_savefig_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(RuntimeError, match="disk full"):
         plot_axle_figure(_axle_columns(), tmp_path / "axle.png")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_round_off_is_not_autoscaled_into_a_curve(tmp_path):
+    """Parallel travel of an axle: dY_P and phi_Z are zero up to 1e-16
+    round-off; the figure draws them flat, exactly as exact zeros."""
+    n = 21
+    rng = np.random.default_rng(0)
+    base = {"left_travel_mm": np.linspace(-80, 80, n), "dX_P_mm": np.linspace(0, 1, n) ** 2,
+            "phi_Y_deg": np.linspace(-0.1, 0.1, n)}
+    noisy = dict(base, dY_P_mm=1e-16 * rng.normal(size=n), phi_Z_deg=3e-17 * rng.normal(size=n))
+    clean = dict(base, dY_P_mm=np.zeros(n), phi_Z_deg=np.zeros(n))
+    a = plot_axle_figure(noisy, tmp_path / "noisy.png", x="left_travel_mm")
+    b = plot_axle_figure(clean, tmp_path / "clean.png", x="left_travel_mm")
+    assert np.array_equal(_pixels(a), _pixels(b))
