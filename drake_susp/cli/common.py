@@ -10,7 +10,7 @@ DEFAULT_TRAVEL = "-80:80:1"
 #: Largest number of sweep or motion samples a command accepts.
 MAX_POINTS = 1_000_001
 #: Options whose value may start with '-' (a negative range start).
-RANGE_OPTIONS = ("--travel", "--roll")
+RANGE_OPTIONS = ("--travel", "--roll", "--range")
 
 
 def parse_range(text, what="travel", note=None):

@@ -103,3 +103,18 @@ vehicle:
   brakes: outboard
   drive: inboard
   tyre_vertical_stiffness: 310000.0
+# Bushings (our choice, typical of a passenger-car SLA; Chrono's file has
+# none): the four control-arm chassis bushings, in the arm frame (x along the
+# hinge = the bushing axis, z toward the ball joint): axial 1.5 kN/mm, radial
+# 6 kN/mm; torsion about the axis 60 N*m/rad (the hinge), conical 600
+# N*m/rad.  The rear lower bushing (x: axial) is the softer "hydro" bushing
+# of a comfort-tuned arm: radial 3 kN/mm.  Ball joints and tie-rod ends rigid.
+bushings:
+  - {name: uca_front_bushing, link: upper_control_arm, point: uca_chassis_front, frame: link,
+     translational_stiffness: [1500000.0, 6000000.0, 6000000.0], rotational_stiffness: [60.0, 600.0, 600.0]}
+  - {name: uca_back_bushing, link: upper_control_arm, point: uca_chassis_back, frame: link,
+     translational_stiffness: [1500000.0, 6000000.0, 6000000.0], rotational_stiffness: [60.0, 600.0, 600.0]}
+  - {name: lca_front_bushing, link: lower_control_arm, point: lca_chassis_front, frame: link,
+     translational_stiffness: [1500000.0, 6000000.0, 6000000.0], rotational_stiffness: [60.0, 600.0, 600.0]}
+  - {name: lca_back_bushing, link: lower_control_arm, point: lca_chassis_back, frame: link,
+     translational_stiffness: [1500000.0, 3000000.0, 3000000.0], rotational_stiffness: [60.0, 600.0, 600.0]}

@@ -117,3 +117,26 @@ vehicle:
   brakes: outboard
   drive: inboard
   tyre_vertical_stiffness: 310000.0
+# Bushings (Chrono's file has none; our choice, typical of a rear
+# multi-link): rubber bushings at the chassis ends of four rods, in the rod
+# frame (z along the rod, chassis to upright): along the rod 8 kN/mm for the
+# camber-controlling upper and lateral rods and 1.5 kN/mm for the trailing
+# link (ride comfort), 2 kN/mm across; conical 300 N*m/rad, torsion about
+# the rod 30 N*m/rad, except the trailing link: it carries the spring 70 mm
+# off its axis, which a 30 N*m/rad bushing would let twist the link instead
+# of loading the wheel (Chrono mounts it on a universal joint); its chassis
+# mount resists that twist with 20 kN*m/rad.  The toe link (tie rod) and the
+# upright ends rigid.
+bushings:
+  - {name: upper_front_bushing, link: upper_front_rod, point: upper_front_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: upper_back_bushing, link: upper_back_rod, point: upper_back_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: lateral_bushing, link: lateral_link, point: lateral_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: trailing_bushing, link: trailing_link, point: trailing_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 1500000.0],
+     rotational_stiffness: [300.0, 300.0, 20000.0]}

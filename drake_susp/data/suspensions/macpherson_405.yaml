@@ -94,3 +94,18 @@ vehicle:
   brakes: outboard
   drive: inboard
   tyre_vertical_stiffness: 200.0
+# Bushings (not in the paper; our choice, typical of a small front-drive
+# car): the lower-arm chassis bushings in the arm frame (x along the hinge
+# E-D = the bushing axis, z toward the ball joint A1).  Front bushing E
+# takes the lateral load: axial 1.5 kN/mm, radial 8 kN/mm; rear bushing D
+# is the softer longitudinal-compliance bushing: axial 1 kN/mm, radial
+# 2.5 kN/mm.  Torsion 50 N*m/rad, conical 500 N*m/rad (in N*mm/rad below).
+# Ball joint, tie-rod ends and the strut rigid; the top mount keeps the
+# paper's torsional spring.
+bushings:
+  - {name: lca_front_bushing, link: lower_control_arm, point: lca_chassis_front, frame: link,
+     translational_stiffness: [1500.0, 8000.0, 8000.0],
+     rotational_stiffness: [50000.0, 500000.0, 500000.0]}
+  - {name: lca_back_bushing, link: lower_control_arm, point: lca_chassis_back, frame: link,
+     translational_stiffness: [1000.0, 2500.0, 2500.0],
+     rotational_stiffness: [50000.0, 500000.0, 500000.0]}
