@@ -1,0 +1,48 @@
+"""`drake-susp import-chrono`: convert a Project Chrono suspension JSON file."""
+
+from drake_susp.core.errors import UsageError
+from drake_susp.core.io import check_suffix, staged_outputs
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(sub):
+    p = sub.add_parser("import-chrono",
+                       help="convert a Chrono suspension JSON file into a hardpoint YAML file")
+    p.add_argument("file", help="Chrono suspension JSON (DoubleWishbone, DoubleWishboneReduced, "
+                                "MacPhersonStrut, MultiLink, SolidAxle)")
+    p.add_argument("--out", required=True, help="the YAML file to write")
+    p.add_argument("--name", help="model name (default from the file name)")
+    p.add_argument("--loaded-radius", type=float, default=309.9,
+                   help="rigid-tyre loaded radius [mm] (default 309.9, Chrono's generic "
+                        "Fiala tyre)")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args):
+    import numpy as np
+
+    from drake_susp.core.errors import AssemblyError
+    from drake_susp.kinematics.sweep import RunKinematicSweep
+    from drake_susp.suspension.chrono import chrono_to_yaml
+    from drake_susp.suspension.model import MakeSuspensionModel
+
+    check_suffix(args.out, (".yaml", ".yml"), "--out")
+    if not (np.isfinite(args.loaded_radius) and args.loaded_radius > 0):
+        raise UsageError(f"--loaded-radius {args.loaded_radius}: expected a positive number [mm]")
+    text = chrono_to_yaml(args.file, args.loaded_radius * 1e-3, args.name)
+    with staged_outputs(args.out) as tmp:
+        path = tmp[args.out]
+        path.write_text(text)
+        # Check the conversion before it replaces --out: DOF and loop closure.
+        try:
+            model = MakeSuspensionModel(path)
+            res = RunKinematicSweep(model, np.array([0.0]), poses=False)
+        except AssemblyError as exc:
+            raise AssemblyError(f"{args.file}: converted, but the model does not assemble as "
+                                f"its template requires: {str(exc).split(': ', 1)[-1]}") from None
+    rep = res.assembly
+    print(f"{args.file} -> {args.out}: {model.spec.template}, DOF {rep.mobility}, "
+          f"design residual {rep.design_residual_m:.1e} m, {len(model.spec.links)} links")
+    return 0
