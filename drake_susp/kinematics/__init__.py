@@ -10,4 +10,5 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".sweep": ["RunKinematicSweep", "KinematicSweepResult"],
     ".motion": ["RunMotionAnalysis", "MotionResult", "sinusoidal_travel"],
     ".describe": ["describe_model"],
+    ".compliance": ["RunCompliance", "ComplianceResult", "LOAD_CASES"],
 })

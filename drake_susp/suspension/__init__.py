@@ -8,4 +8,5 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".loader": ["load_suspension", "shipped_models"],
     ".model": ["MakeSuspensionModel", "SuspensionModel"],
     ".spec": ["SuspensionSpec"],
+    ".chrono": ["ConvertChronoSuspension", "chrono_to_yaml"],
 })
