@@ -99,7 +99,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     parameter = _PARAMETER.get(mode, "travel_mm")
     columns = {parameter: values * scale}
     named = probe.view(raw)
-    derived = _axle_columns(named, spec.guided.wheels) if axle else \
+    derived = _axle_columns(named, spec.guided.wheels, mode) if axle else \
         _corner_columns(named, spec, model, steer=mode == "steer",
                         params=np.concatenate([[0.0], values]))
     columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
@@ -195,7 +195,7 @@ class _Probe:
         vel = lambda b, n, key="V": raw[key][:, kin.gid(b, n), :]
         i0 = kin.gid(g, "_origin")
         R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
-        out = {"R": R, "origin": pos(g, "_origin"),
+        out = {"R": R, "origin": pos(g, "_origin"), "v_origin": vel(g, "_origin"),
                "omega": axes_rate(R, [vel(g, n) for n in AXIS_POINTS])}
         spec = self.model.spec
         for w in spec.guided.wheels:
@@ -399,7 +399,7 @@ def _rate_columns(raw, spec, model, C, s):
     return cols
 
 
-def _axle_columns(raw, wheels):
+def _axle_columns(raw, wheels, mode=None):
     R = raw["R"]
     phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
     i0 = 0
@@ -423,6 +423,12 @@ def _axle_columns(raw, wheels):
         a = np.einsum("nij,j->ni", R, w.spin_axis)
         cols[f"camber_{w.side}_deg"] = km.camber(a) * _DEG
         cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
+    if mode in ("roll", "opposite"):
+        # the axle's front-view instant centre relative to the body: its roll centre
+        fvic = km.front_view_instant_centre(raw["omega"], raw["v_origin"], P)
+        z_g = np.mean([raw[f"W_{w.side}"][:, 2] - w.loaded_radius for w in wheels], axis=0)
+        cols["roll_centre_y_mm"] = fvic[:, 1] * 1e3
+        cols["roll_centre_height_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["jacobian_rcond"] = raw["rcond"]
     return cols
 

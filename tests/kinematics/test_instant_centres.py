@@ -262,3 +262,41 @@ def test_ride_rate_and_roll_stiffness_of_a_mirrored_pair(corners):
     K_phi = (pair[2] - 2 * pair[1] + pair[0]) / dphi ** 2
     np.testing.assert_allclose(c["roll_stiffness_Nm_per_deg"][1] * 180 / np.pi, K_phi,
                                rtol=1e-3)
+
+
+def test_axle_roll_centre_two_routes_and_symmetry():
+    """Rigid axle (Alexandru 2S1C): the roll centre from the axle's twist
+    (FVIC of omega_x) lies, at design, at the height of the triangular
+    arm's ball joint N (its front-view velocity has no lateral part: the arm
+    radius is horizontal and longitudinal) and on the centre line; each
+    wheel's contact-point line (through C, perpendicular to C's front-view
+    velocity as an axle point) passes through it; it is even in roll."""
+    model = MakeSuspensionModel("axle_2s1c")
+    spec = model.spec
+    roll = np.radians(np.linspace(-6.676, 6.676, 7))
+    res = RunKinematicSweep(model, roll, "roll")
+    c = res.columns
+    w = spec.guided.wheels
+    z_g0 = np.mean([x.center[2] - x.loaded_radius for x in w])
+    mid = 3
+    np.testing.assert_allclose(c["roll_centre_height_mm"][mid],
+                               (spec.point("arm_axle")[2] - z_g0) * 1e3, atol=1e-9)
+    assert abs(c["roll_centre_y_mm"][mid]) < 1e-9
+    np.testing.assert_allclose(c["roll_centre_height_mm"], c["roll_centre_height_mm"][::-1],
+                               rtol=1e-9)
+    np.testing.assert_allclose(c["roll_centre_y_mm"], -c["roll_centre_y_mm"][::-1], atol=1e-9)
+    # contact-point lines by central differences of the axle poses at design
+    h = 1e-6
+    tri = RunKinematicSweep(model, np.array([-h, 0.0, h]), "roll")
+    X = tri.body_poses[model.guided]
+    rc = np.array([c["roll_centre_y_mm"][mid], c["roll_centre_height_mm"][mid]]) * 1e-3
+    for wheel in w:
+        p_B = X[1, :3, :3].T @ (wheel.center - X[1, :3, 3])
+        W1 = X[1, :3, :3] @ p_B + X[1, :3, 3]
+        C = km.contact_point(W1, X[1, :3, :3] @ wheel.spin_axis, W1[2] - wheel.loaded_radius)
+        q_B = X[1, :3, :3].T @ (C - X[1, :3, 3])
+        vC = ((X[2, :3, :3] - X[0, :3, :3]) @ q_B + X[2, :3, 3] - X[0, :3, 3]) / (2 * h)
+        z_g = W1[2] - wheel.loaded_radius
+        # the point of the line through C perpendicular to (v_y, v_z) at y = rc_y
+        z_line = C[2] + (C[1] - rc[0]) * vC[1] / vC[2] - z_g
+        np.testing.assert_allclose(z_line, rc[1], rtol=1e-6)
