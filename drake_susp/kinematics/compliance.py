@@ -324,7 +324,6 @@ class _Equilibrium:
         self.case = case
         self.tolerance = tolerance
         self.max_iterations = max_iterations
-        model = cp.model
         drivers = []
         if LOAD_CASES[case][3]:
             drivers.append(Driver("travel", "point_z", cp.guided, cp.wheel.center_point,
@@ -361,7 +360,6 @@ class _Equilibrium:
         ks = [np.max(b.spec.k_translational) for b in cp.bushings] + \
             [f.stiffness() for f in cp.springs]
         self.k_max = max(ks)
-        del model
 
     def residual(self, q, lam, load):
         cp, cl = self.cp, self.closure
@@ -432,8 +430,8 @@ class _Equilibrium:
         u = np.asarray(direction)
         if kind == "moment":
             R = X[:3, :3] @ X0[:3, :3].T
-            return RotationMatrix(R).ToAngleAxis().axis() @ u * \
-                RotationMatrix(R).ToAngleAxis().angle()
+            aa = RotationMatrix(R).ToAngleAxis()
+            return aa.axis() @ u * aa.angle()
         p = cp.p_GC if point == "C" else cp.p_GW
         return (X[:3, :3] @ p + X[:3, 3] - (X0[:3, :3] @ p + X0[:3, 3])) @ u
 

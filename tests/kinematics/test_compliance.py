@@ -10,7 +10,7 @@ import yaml
 
 from drake_susp.cli.main import main
 from drake_susp.kinematics import metrics as km
-from drake_susp.kinematics.compliance import LOAD_CASES, RunCompliance
+from drake_susp.kinematics.compliance import LOAD_CASES, MakeCompliancePlant, RunCompliance
 from drake_susp.kinematics.sweep import RunKinematicSweep
 from drake_susp.suspension.loader import resolve_model_path
 from drake_susp.suspension.model import MakeSuspensionModel
@@ -54,13 +54,10 @@ def test_zero_load_is_the_kinematic_pose(corners, name):
         for case in LOAD_CASES:
             r = RunCompliance(model, case, [0.0], travel=s, preload=preload)
             assert r.iterations[0] == 0
-            plant = model.plant
-            from drake_susp.kinematics.compliance import MakeCompliancePlant
             cp = MakeCompliancePlant(model, s, preload)
             _, _, Xc = cp.carrier(r.q[0])
             np.testing.assert_allclose(Xc, X, atol=1e-12)
             assert np.all(np.abs(r.columns["toe_change_deg"]) == 0)
-            del plant
 
 
 @pytest.mark.parametrize("name", CORNERS)
