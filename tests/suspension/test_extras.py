@@ -79,3 +79,29 @@ def test_vehicle_data_in_si():
     assert v.share("braking") == pytest.approx(0.7) and v.share("drive") == 1.0
     r = load_suspension("double_wishbone").extra["vehicle"]
     assert r.share("braking") == pytest.approx(0.35) and r.share("drive") == 1.0
+
+
+@pytest.mark.parametrize("key, value, field", [
+    ("link", "no_such_link", r"bushings\[0\]\.link"),
+    ("point", "tierod_chassis", r"bushings\[0\]\.point"),
+    ("frame", "wheel", r"bushings\[0\]\.frame"),
+    ("translational_stiffness", [1.0, -1.0, 1.0], r"bushings\[0\]\.translational_stiffness"),
+    ("rotational_stiffness", [1.0, 1.0], r"bushings\[0\]\.rotational_stiffness"),
+])
+def test_bad_bushing_data_names_the_field(tmp_path, key, value, field):
+    def edit(raw):
+        raw["bushings"][0][key] = value
+    with pytest.raises(SuspensionDataError, match=field):
+        load_suspension(_write(tmp_path, "double_wishbone", edit))
+
+
+def test_bushing_frames_and_units():
+    """Link frame of an RS arm: x along the hinge (front to back bushing);
+    mm files convert N/mm -> N/m and N*mm/rad -> N*m/rad."""
+    spec = load_suspension("macpherson_405")
+    b = spec.extra["bushings"][0]
+    hinge = spec.point("lca_chassis_back") - spec.point("lca_chassis_front")
+    np.testing.assert_allclose(b.R_WF[:, 0], hinge / np.linalg.norm(hinge), atol=1e-12)
+    np.testing.assert_allclose(b.R_WF.T @ b.R_WF, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(b.k_translational, [1.5e6, 8e6, 8e6])
+    np.testing.assert_allclose(b.k_rotational, [50.0, 500.0, 500.0])
