@@ -192,6 +192,15 @@ def test_anti_geometry_from_positions(corners, name):
                                    * v.wheelbase / v.cg_height, rtol=1e-5, atol=1e-6)
         np.testing.assert_allclose(c[drive][1], 100 * v.share("drive") * tan_d
                                    * v.wheelbase / v.cg_height, rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(c["sv_brake_angle_deg"][1], np.degrees(np.arctan(tan_b)),
+                                   rtol=1e-5, atol=1e-7)
+        np.testing.assert_allclose(c["sv_drive_angle_deg"][1], np.degrees(np.arctan(tan_d)),
+                                   rtol=1e-5, atol=1e-7)
+        # swing arms from the recomputed contact point and the instant centres
+        np.testing.assert_allclose(c["fv_swing_arm_mm"][1],
+                                   abs(c["fvic_y_mm"][1] - C1[1] * 1e3), rtol=1e-9)
+        np.testing.assert_allclose(c["sv_swing_arm_mm"][1],
+                                   abs(c["svic_x_mm"][1] - C1[0] * 1e3), rtol=1e-9)
         if s == 0.0:
             S = np.array([c["svic_x_mm"][1] * 1e-3, W1[1], c["svic_z_mm"][1] * 1e-3 + C1[2]])
             th = km.anti_geometry_angle(C1, S, v.axle)
