@@ -40,8 +40,13 @@ def run(args):
             model = MakeSuspensionModel(path)
             res = RunKinematicSweep(model, np.array([0.0]), poses=False)
         except AssemblyError as exc:
-            raise AssemblyError(f"{args.file}: converted, but the model does not assemble as "
-                                f"its template requires: {str(exc).split(': ', 1)[-1]}") from None
+            import yaml
+            raw = yaml.safe_load(text)
+            links = [l["name"] for l in raw.get("links", [])]
+            raise AssemblyError(
+                f"{args.file}: converted, but the model does not assemble as its template "
+                f"requires: {str(exc).split(': ', 1)[-1]} (links: {', '.join(links)}; each SS "
+                f"rod removes one DOF of the guided body's six)") from None
     rep = res.assembly
     print(f"{args.file} -> {args.out}: {model.spec.template}, DOF {rep.mobility}, "
           f"design residual {rep.design_residual_m:.1e} m, {len(model.spec.links)} links")
