@@ -31,7 +31,8 @@ class SpringDamper:
     "set by the preload" (the vehicle half computes it from the static
     equilibrium).  ``role`` says what it models (spring, damper,
     spring_damper, tyre, tyre_lateral, mount, seat); ``wheel`` names the
-    wheel of a tyre; ``parameter`` the data-file field of the stiffness;
+    wheel of a tyre and ``radius_m`` its loaded radius [m] (the wheel centre
+    sits that far above p_BQ); ``parameter`` the data-file field of the stiffness;
     ``preloadable``: may carry a preload at the design pose."""
     name: str
     body_A: str
@@ -45,6 +46,7 @@ class SpringDamper:
     preloadable: bool = True
     wheel: str = ""
     parameter: str = ""
+    radius_m: float = 0.0               # tyres: loaded radius, wheel centre above p_BQ
 
     @property
     def is_spring(self):

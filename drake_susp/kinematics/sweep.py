@@ -15,10 +15,12 @@ import numpy as np
 
 from drake_susp.core.linalg import lu_solve
 from . import metrics as km
+from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_length
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
+from drake_susp.core.errors import UsageError
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
@@ -26,6 +28,8 @@ SWEEP_MODES = TRAVEL_MODES
 #: The parameter column of each sweep mode (default travel_mm).
 _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
+#: The column an axle sweep is plotted against, by mode (default left_travel_mm).
+_AXLE_PLOT_AXIS = {"roll": "roll_deg", "opposite": "roll_deg", "heave": "heave_mm"}
 
 
 @dataclass(frozen=True)
@@ -37,7 +41,8 @@ class KinematicSweepResult:
     name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
-    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``).
+    ``template``: the suspension template (``rigid_axle`` or a corner's)."""
     model: str
     mode: str
     parameter: str
@@ -47,6 +52,21 @@ class KinematicSweepResult:
     max_residual_m: float
     assembly: object
     iterations: np.ndarray = field(default=None)
+    template: str = None
+
+    @property
+    def is_axle(self):
+        """True for a rigid-axle sweep (both wheels on one guided body)."""
+        return self.template == "rigid_axle"
+
+    @property
+    def plot_axis(self):
+        """The column a plot of this sweep draws against: the parameter of a
+        corner sweep; for an axle the roll (roll, opposite travel), the
+        axle-centre heave (heave) or the left-wheel travel (parallel, single)."""
+        if not self.is_axle:
+            return self.parameter
+        return _AXLE_PLOT_AXIS.get(self.mode, "left_travel_mm")
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
@@ -61,7 +81,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     spec = model.spec
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":
-        raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+        raise UsageError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
     if heave:
         check_mode(model, "roll")                        # refuse a non-axle before heaving
     q_start = _heaved_pose(model, heave, options) if heave else None
@@ -73,21 +93,23 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     samples = March(closure, tp.q0, np.concatenate([[0.0], values]), tp.targets_of,
                     tp.dtargets, options, tp.describe, progress, capture=probe.capture)
     # Sample 0 is the design pose: the reference of every displacement.
-    samples[0] = _capture_at(probe, closure, model.Assemble(options)[0], tp.dtargets) \
+    samples[0] = _capture_at(probe, closure, AssembleModel(model, options)[0], tp.dtargets) \
         if heave else samples[0]
     raw = {k: np.array([s[k] for s in samples]) for k in samples[0]}
     parameter = _PARAMETER.get(mode, "travel_mm")
     columns = {parameter: values * scale}
     named = probe.view(raw)
-    derived = _axle_columns(named, spec.guided.wheels) if axle else \
-        _corner_columns(named, spec, model, steer=mode == "steer")
+    derived = _axle_columns(named, spec.guided.wheels, mode) if axle else \
+        _corner_columns(named, spec, model, steer=mode == "steer",
+                        params=np.concatenate([[0.0], values]))
     columns.update({k: v[1:] for k, v in derived.items() if k not in columns})
     raw = {k: v[1:] for k, v in raw.items()}
     columns["residual_m"] = raw["residual"]
     body_poses = probe.body_poses(raw["q"]) if poses else {}
     return KinematicSweepResult(spec.name, mode, parameter,
                                 columns, raw["q"], body_poses,
-                                float(np.max(raw["residual"])), tp.report, raw["iterations"])
+                                float(np.max(raw["residual"])), tp.report, raw["iterations"],
+                                spec.template)
 
 
 def _heaved_pose(model, heave, options):
@@ -173,7 +195,7 @@ class _Probe:
         vel = lambda b, n, key="V": raw[key][:, kin.gid(b, n), :]
         i0 = kin.gid(g, "_origin")
         R = P[:, :, i0 + 1:i0 + 4] - P[:, :, [i0]]
-        out = {"R": R, "origin": pos(g, "_origin"),
+        out = {"R": R, "origin": pos(g, "_origin"), "v_origin": vel(g, "_origin"),
                "omega": axes_rate(R, [vel(g, n) for n in AXIS_POINTS])}
         spec = self.model.spec
         for w in spec.guided.wheels:
@@ -238,7 +260,7 @@ class SpringLengthRow:
         return line_length(kin, kin.gid(s.body_B, f"{s.name}_end"), s.p_AP)[1]
 
 
-def _corner_columns(raw, spec, model, steer=False):
+def _corner_columns(raw, spec, model, steer=False, params=None):
     """K&C columns of an independent corner.  In a steer sweep the tangent
     is per unit rack travel: the travel gradients, motion ratios and instant
     centres are replaced by the steer gradients."""
@@ -257,6 +279,8 @@ def _corner_columns(raw, spec, model, steer=False):
     cols = {}
     cols["camber_deg"] = km.camber(a) * _DEG
     cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    cols["camber_change_deg"] = cols["camber_deg"] - cols["camber_deg"][i0]
+    cols["toe_change_deg"] = cols["toe_deg"] - cols["toe_deg"][i0]
     if steer:
         h = km.heading(a, sigma)
         cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
@@ -304,17 +328,77 @@ def _corner_columns(raw, spec, model, steer=False):
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols
+    cols.update(_centre_columns(omega, vW, W, a, da, C, z_g, spec.extra.get("vehicle")))
+    cols.update(_rate_columns(raw, spec, model, C, params))
+    return cols
+
+
+def _centre_columns(omega, vW, W, a, da, C, z_g, vehicle):
+    """Instant centres, roll centre, swing arms and anti-geometry
+    (conventions.md): FVIC from omega_x alone, SVIC from omega_y alone, the
+    roll centre from the contact point's front-view velocity."""
+    cols = {}
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
+    dC = km.contact_point_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
     cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["svic_x_mm"] = svic[:, 0] * 1e3
     cols["svic_z_mm"] = (svic[:, 2] - z_g) * 1e3
-    cols["roll_centre_height_mm"] = km.roll_centre_height(C, fvic, z_g) * 1e3
+    fv_arm, sv_arm = km.swing_arm_lengths(C, fvic, svic)
+    cols["fv_swing_arm_mm"] = fv_arm * 1e3
+    cols["sv_swing_arm_mm"] = sv_arm * 1e3
+    cols["roll_centre_height_mm"] = km.roll_centre_height(C, dC) * 1e3
+    if vehicle is None:
+        return cols
+    v_C = km.point_velocity(omega, vW, W, C)      # contact point as a carrier point
+    at = {"outboard": v_C, "inboard": vW}
+    tan_b = km.anti_tangent(at[vehicle.brakes], vehicle.axle)
+    tan_d = km.anti_tangent(at[vehicle.drive], vehicle.axle)
+    braking, drive = ("anti_dive", "anti_lift_drive") if vehicle.axle == "front" else \
+        ("anti_lift", "anti_squat")
+    cols["sv_brake_angle_deg"] = np.degrees(np.arctan(tan_b))
+    cols[f"{braking}_percent"] = km.anti_percent(vehicle.share("braking"), tan_b,
+                                                 vehicle.wheelbase, vehicle.cg_height)
+    if vehicle.share("drive") > 0:
+        cols["sv_drive_angle_deg"] = np.degrees(np.arctan(tan_d))
+        cols[f"{drive}_percent"] = km.anti_percent(vehicle.share("drive"), tan_d,
+                                                   vehicle.wheelbase, vehicle.cg_height)
     return cols
 
 
-def _axle_columns(raw, wheels):
+def _rate_columns(raw, spec, model, C, s):
+    """Wheel load, wheel rate (with the geometric term from the spring
+    preload), ride rate and mirrored-pair roll stiffness.  dMR/ds is the
+    second-order finite difference of the exact MR over the sweep points."""
+    elements = {f.name: f for f in spec.force_elements}
+    springs = [sp.name for sp in model.springs if sp.is_spring]
+    if not springs or s is None:
+        return {}
+    s_unique, inverse = np.unique(s, return_inverse=True)
+    load = np.zeros(len(s))
+    rate = np.zeros(len(s))
+    for name in springs:
+        f = elements[name]
+        force = f.stiffness * (raw[f"len_{name}"] - f.free_length)     # tension positive
+        MR = raw[f"rate_{name}"]
+        dMR = np.full(len(s), np.nan)
+        if len(s_unique) > 2:
+            MR_unique = np.zeros(len(s_unique))
+            MR_unique[inverse] = MR
+            dMR = np.gradient(MR_unique, s_unique, edge_order=2)[inverse]
+        load += force * MR
+        rate += km.wheel_rate(f.stiffness, MR, force, dMR)
+    cols = {"wheel_load_N": load, "wheel_rate_N_per_mm": rate * 1e-3}
+    vehicle = spec.extra.get("vehicle")
+    if vehicle is not None and vehicle.tyre_vertical_stiffness:
+        cols["ride_rate_N_per_mm"] = km.ride_rate(rate, vehicle.tyre_vertical_stiffness) * 1e-3
+    track = 2.0 * np.abs(C[:, 1])
+    cols["roll_stiffness_Nm_per_deg"] = km.roll_stiffness(track, rate) * np.pi / 180.0
+    return cols
+
+
+def _axle_columns(raw, wheels, mode=None):
     R = raw["R"]
     phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
     i0 = 0
@@ -338,5 +422,11 @@ def _axle_columns(raw, wheels):
         a = np.einsum("nij,j->ni", R, w.spin_axis)
         cols[f"camber_{w.side}_deg"] = km.camber(a) * _DEG
         cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
+    if mode in ("roll", "opposite"):
+        # the axle's front-view instant centre relative to the body: its roll centre
+        fvic = km.front_view_instant_centre(raw["omega"], raw["v_origin"], P)
+        z_g = np.mean([raw[f"W_{w.side}"][:, 2] - w.loaded_radius for w in wheels], axis=0)
+        cols["roll_centre_y_mm"] = fvic[:, 1] * 1e3
+        cols["roll_centre_height_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["jacobian_rcond"] = raw["rcond"]
     return cols

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drake_susp.core.elements import Bushing, SpringDamper
+from drake_susp.core.errors import SuspensionDataError
 from drake_susp.core.geometry import frame_with_z, rs_arm_frame
 
 __all__ = ["BodyDef", "JointDef", "BallDef", "Topology", "MakeTopology", "pose", "GROUND",
@@ -135,7 +136,8 @@ def MakeTopology(spec):
 
     struts = [l for l in spec.links if l.type == "SC"]
     if len(struts) > 1:
-        raise ValueError("the template supports one SC strut per guided body")
+        raise SuspensionDataError(spec.source_file, "links",
+                                  "the template supports one SC strut per guided body")
     strut_bodies = {}
     if not struts:
         joints.append(JointDef(f"{g.name}_floating", "rpy_floating", GROUND, g.name,

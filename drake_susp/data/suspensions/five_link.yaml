@@ -102,3 +102,47 @@ force_elements:
      point: shock_link, damping: 12000.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+load_cases:
+  # Chosen: a rear corner of a 1.4 t saloon (Chrono's generic vehicle class).
+  corner_mass: 350.0          # kg at the contact patch for 1 g
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support: [spring]
+# Vehicle data (Chrono's generic vehicle, Vehicle_MultiLinks.json; this
+# corner taken as the driven rear axle): wheelbase 2.5 m, CG height 0.759 m
+# (chassis COM z 0.213 m + suspension location 0.21 m + tyre radius
+# 0.3099 m + wheel centre 0.026 m of the double wishbone corner); brake
+# balance 0.65 front, outboard brakes, rear drive through half shafts
+# (inboard): our choices.  Tyre: Chrono's generic Fiala, 310000 N/m.
+vehicle:
+  axle: rear
+  wheelbase: 2.5
+  cg_height: 0.759
+  brake_front_share: 0.65
+  drive_front_share: 0.0
+  brakes: outboard
+  drive: inboard
+  tyre_vertical_stiffness: 310000.0
+# Bushings (Chrono's file has none; our choice, typical of a rear
+# multi-link): rubber bushings at the chassis ends of four rods, in the rod
+# frame (z along the rod, chassis to upright): along the rod 8 kN/mm for the
+# camber-controlling upper and lateral rods and 1.5 kN/mm for the trailing
+# link (ride comfort), 2 kN/mm across; conical 300 N*m/rad, torsion about
+# the rod 30 N*m/rad, except the trailing link: it carries the spring 70 mm
+# off its axis, which a 30 N*m/rad bushing would let twist the link instead
+# of loading the wheel (Chrono mounts it on a universal joint); its chassis
+# mount resists that twist with 20 kN*m/rad.  The toe link (tie rod) and the
+# upright ends rigid.
+bushings:
+  - {name: upper_front_bushing, link: upper_front_rod, point: upper_front_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: upper_back_bushing, link: upper_back_rod, point: upper_back_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: lateral_bushing, link: lateral_link, point: lateral_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 8000000.0],
+     rotational_stiffness: [300.0, 300.0, 30.0]}
+  - {name: trailing_bushing, link: trailing_link, point: trailing_chassis, frame: link,
+     translational_stiffness: [2000000.0, 2000000.0, 1500000.0],
+     rotational_stiffness: [300.0, 300.0, 20000.0]}

@@ -81,3 +81,38 @@ force_elements:
   - {name: top_mount_torque, type: torsional_spring, link: strut, stiffness: 90.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+load_cases:
+  # Static wheel load of a Peugeot 405 front corner (about 1.1 t kerb, 62 %
+  # on the front axle, plus two occupants): chosen, the paper gives none.
+  corner_mass: 370.0          # kg at the contact patch for 1 g
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support: [spring]           # the coil spring carries the load (preloaded to design)
+# Vehicle data (not in the paper; our choices for a Peugeot 405, front-wheel
+# drive): wheelbase 2669 mm (manufacturer's figure), CG height 550 mm,
+# brake balance 0.70 front, outboard disc brakes, drive through half shafts
+# (inboard), tyre vertical stiffness 200 N/mm (195/65 R15 class).
+vehicle:
+  axle: front
+  wheelbase: 2669.0
+  cg_height: 550.0
+  brake_front_share: 0.70
+  drive_front_share: 1.0
+  brakes: outboard
+  drive: inboard
+  tyre_vertical_stiffness: 200.0
+# Bushings (not in the paper; our choice, typical of a small front-drive
+# car): the lower-arm chassis bushings in the arm frame (x along the hinge
+# E-D = the bushing axis, z toward the ball joint A1).  Front bushing E
+# takes the lateral load: axial 1.5 kN/mm, radial 8 kN/mm; rear bushing D
+# is the softer longitudinal-compliance bushing: axial 1 kN/mm, radial
+# 2.5 kN/mm.  Torsion 50 N*m/rad, conical 500 N*m/rad (in N*mm/rad below).
+# Ball joint, tie-rod ends and the strut rigid; the top mount keeps the
+# paper's torsional spring.
+bushings:
+  - {name: lca_front_bushing, link: lower_control_arm, point: lca_chassis_front, frame: link,
+     translational_stiffness: [1500.0, 8000.0, 8000.0],
+     rotational_stiffness: [50000.0, 500000.0, 500000.0]}
+  - {name: lca_back_bushing, link: lower_control_arm, point: lca_chassis_back, frame: link,
+     translational_stiffness: [1000.0, 2500.0, 2500.0],
+     rotational_stiffness: [50000.0, 500000.0, 500000.0]}
