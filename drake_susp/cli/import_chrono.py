@@ -40,8 +40,8 @@ def run(args):
             model = MakeSuspensionModel(path)
             res = RunKinematicSweep(model, np.array([0.0]), poses=False)
         except AssemblyError as exc:
-            import yaml
-            raw = yaml.safe_load(text)
+            from drake_susp.core.yamlio import parse_yaml_text
+            raw = parse_yaml_text(text, args.out)
             links = [l["name"] for l in raw.get("links", [])]
             raise AssemblyError(
                 f"{args.file}: converted, but the model does not assemble as its template "

@@ -1,20 +1,30 @@
 """CSV and JSON output of result columns (atomic writes)."""
 
+import io
 import json
 
 import numpy as np
 
 from drake_susp.core.io import atomic_output
 
-__all__ = ["write_columns_csv", "read_columns_csv", "write_json", "to_jsonable"]
+__all__ = ["write_columns_csv", "columns_csv_text", "read_columns_csv", "write_json",
+           "to_jsonable"]
 
 
-def write_columns_csv(columns, path):
-    """Write ``columns`` (name -> (N,) array) as CSV with a header row."""
+def columns_csv_text(columns, fmt="%.12g"):
+    """CSV text of ``columns`` (name -> (N,) array) with a header row: the
+    one CSV writer of the package."""
     names = list(columns)
     data = np.column_stack([np.asarray(columns[n], float) for n in names])
+    buf = io.StringIO()
+    np.savetxt(buf, data, delimiter=",", header=",".join(names), comments="", fmt=fmt)
+    return buf.getvalue()
+
+
+def write_columns_csv(columns, path, fmt="%.12g"):
+    """Write ``columns`` (name -> (N,) array) as CSV with a header row, atomically."""
     with atomic_output(path) as tmp:
-        np.savetxt(tmp, data, delimiter=",", header=",".join(names), comments="", fmt="%.12g")
+        tmp.write_text(columns_csv_text(columns, fmt))
     return path
 
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from drake_susp.core.errors import SuspensionDataError, UsageError
 from drake_susp.core.io import staged_outputs
-from drake_susp.core.tables import to_jsonable
+from drake_susp.core.tables import columns_csv_text, to_jsonable
 
 __all__ = [
     "DEFAULT_LOG_RATE_HZ",
@@ -196,12 +196,7 @@ def _csv_text(log):
     names = ["t_s"] + list(log.columns)
     if len(set(names)) != len(names):
         raise UsageError("SimulationLog: duplicate column names")
-    import io
-
-    data = np.column_stack([log.t_s] + [np.asarray(log.columns[n], float) for n in names[1:]])
-    buf = io.StringIO()
-    np.savetxt(buf, data, fmt=_FORMAT, delimiter=",", header=",".join(names), comments="")
-    return buf.getvalue()
+    return columns_csv_text({"t_s": log.t_s, **log.columns}, _FORMAT)
 
 
 def WriteSimulationLog(log, out_dir, extra_files=None):
