@@ -14,13 +14,14 @@ is point P in body A's frame [m]; ``X_AF`` the pose of frame F in A).
   spring is one with zero force stiffness.
 * :class:`AntiRollBar` -- an equivalent link spring on the relative
   vertical deflection of two body points.
-
-No travel stops are modelled yet; the type goes here when one is.
+* :class:`TravelStop` -- a bump or rebound stop: a one-sided (optionally
+  progressive) spring past a clearance along the line of two body points
+  (drake_susp.dynamics.stops applies it).
 """
 
 from dataclasses import dataclass
 
-__all__ = ["SpringDamper", "JointSpring", "Bushing", "AntiRollBar"]
+__all__ = ["SpringDamper", "JointSpring", "Bushing", "AntiRollBar", "TravelStop"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -94,3 +95,23 @@ class AntiRollBar:
     body_2: str
     p_2: tuple
     stiffness_N_per_m: float
+
+
+@dataclass(frozen=True)
+class TravelStop:
+    """A bump stop (``kind`` "bump": acts in compression L0 - L) or rebound
+    stop ("rebound": in extension L - L0) between point P of ``body_A`` and
+    Q of ``body_B`` (names or body indices; ``p_AP``, ``p_BQ`` [m] in the
+    body frames): force k*e + k3*e^3 [N] with e the deflection past
+    ``clearance_m`` [m]; ``stiffness_N_per_m`` k > 0, ``progressive_N_per_m3``
+    k3 >= 0; ``design_length_m`` L0 (None: the length at the default pose)."""
+    name: str
+    kind: str
+    clearance_m: float
+    stiffness_N_per_m: float
+    progressive_N_per_m3: float = 0.0
+    body_A: object = None
+    p_AP: tuple = (0.0, 0.0, 0.0)
+    body_B: object = None
+    p_BQ: tuple = (0.0, 0.0, 0.0)
+    design_length_m: float = None

@@ -9,11 +9,11 @@ and then F = k·e + k3·e^3 [N] with e = s - clearance [m] (k3 >= 0 makes it
 progressive), pushing P and Q apart (bump) or together (rebound), along PQ.
 """
 
-from dataclasses import dataclass
 import math
 
 import numpy as np
 
+from drake_susp.core.elements import TravelStop
 from drake_susp.core.errors import SuspensionDataError
 
 __all__ = ["StopParams", "stop_force", "stop_params_from_mapping", "StopForceSystem"]
@@ -21,31 +21,8 @@ __all__ = ["StopParams", "stop_force", "stop_params_from_mapping", "StopForceSys
 _KINDS = ("bump", "rebound")
 
 
-@dataclass(frozen=True)
-class StopParams:
-    """One stop.
-
-    Attributes:
-        name: label.
-        kind: "bump" (acts in compression) or "rebound" (in extension).
-        clearance_m: free travel before contact, >= 0 [m].
-        stiffness_N_per_m: k > 0 [N/m].
-        progressive_N_per_m3: k3 >= 0 [N/m^3] (0: linear).
-        body_a, p_AP_A: first body (name or index) and its point [m].
-        body_b, p_BQ_B: second body and its point [m].
-        design_length_m: L0 [m] (None: the length at the default pose).
-    """
-
-    name: str
-    kind: str
-    clearance_m: float
-    stiffness_N_per_m: float
-    progressive_N_per_m3: float = 0.0
-    body_a: object = None
-    p_AP_A: tuple = (0.0, 0.0, 0.0)
-    body_b: object = None
-    p_BQ_B: tuple = (0.0, 0.0, 0.0)
-    design_length_m: float | None = None
+#: One stop (the shared type of drake_susp.core.elements).
+StopParams = TravelStop
 
 
 def stop_force(deflection_m, params):
@@ -60,7 +37,7 @@ def stop_params_from_mapping(d, source):
     """StopParams from a data-file mapping (SI, after the loader's unit
     conversion): name, type ("bump_stop" | "rebound_stop"), clearance [m],
     stiffness [N/m], optional progressive [N/m^3], chassis/body/point
-    names (kept as body_a, body_b, p names for the caller to resolve) and
+    names (kept as body_A, body_B, p names for the caller to resolve) and
     optional design_length [m]. Raises SuspensionDataError naming
     ``source`` and the field."""
     name = d.get("name", "stop")
@@ -111,7 +88,7 @@ def _StopForceSystemClass():
         "stop_deflection_m" (s per stop [m], see the module docstring).
 
         Args:
-            stops: StopParams whose body_a/body_b are body indices (int) and
+            stops: StopParams whose body_A/body_B are body indices (int) and
                 whose design_length_m is set (see ``with_design_lengths``).
         """
 
@@ -135,9 +112,9 @@ def _StopForceSystemClass():
             poses = self._poses.Eval(context)
             out = []
             for s in self._stops:
-                X_A, X_B = poses[s.body_a], poses[s.body_b]
-                p_P = X_A.multiply(np.asarray(s.p_AP_A, float))
-                p_Q = X_B.multiply(np.asarray(s.p_BQ_B, float))
+                X_A, X_B = poses[s.body_A], poses[s.body_B]
+                p_P = X_A.multiply(np.asarray(s.p_AP, float))
+                p_Q = X_B.multiply(np.asarray(s.p_BQ, float))
                 d = p_Q - p_P
                 L = float(np.linalg.norm(d))
                 defl = s.design_length_m - L if s.kind == "bump" else L - s.design_length_m
@@ -149,8 +126,8 @@ def _StopForceSystemClass():
             for s, (X_A, X_B, p_P, p_Q, u, _, f) in zip(self._stops, self._geometry(context)):
                 # bump: push apart (Q along +u, P along -u); rebound: pull together
                 sign = 1.0 if s.kind == "bump" else -1.0
-                for body, X, p, direction in ((s.body_a, X_A, p_P, -sign),
-                                              (s.body_b, X_B, p_Q, sign)):
+                for body, X, p, direction in ((s.body_A, X_A, p_P, -sign),
+                                              (s.body_B, X_B, p_Q, sign)):
                     e = ExternallyAppliedSpatialForce()
                     e.body_index = BodyIndex(body)
                     e.p_BoBq_B = X.inverse().multiply(p)
