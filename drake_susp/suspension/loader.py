@@ -300,13 +300,14 @@ class _Parser(Checker):
         where = "load_cases"
         self.check_keys(raw, _LOAD_CASE_KEYS, where)
         out = {"corner_mass_kg": self.number(self.require(raw, "corner_mass", where),
-                                             f"{where}.corner_mass", positive=True),
+                                             f"{where}.corner_mass", "mass", positive=True),
                "lateral_g": self.number(raw.get("lateral_g", 0.8), f"{where}.lateral_g"),
                "longitudinal_g": self.number(raw.get("longitudinal_g", 0.8),
                                              f"{where}.longitudinal_g"),
                "support": []}
         names = {f.name for f in forces if f.type in ("spring", "spring_damper")}
-        for i, item in enumerate(raw.get("support") or []):
+        for i, item in enumerate(self.sequence(raw.get("support") or [], f"{where}.support",
+                                               what="supports")):
             w = f"{where}.support[{i}]"
             if isinstance(item, str):
                 if item not in names:

@@ -59,6 +59,30 @@ SUSPENSION_CASES = [
     ("mobility", float("inf"), "mobility", "finite"),
 ]
 
+# blocks added by the kc branch (double_wishbone carries them all)
+EXTRA_CASES = [
+    ("axle_2s1c", "load_cases.support", 5, "load_cases.support", "expected a list"),
+    ("axle_2s1c", "load_cases.corner_mass", 1e30, "load_cases.corner_mass",
+     "physical range of a mass"),
+    ("double_wishbone", "bushings.0.translational_stiffness", [1e30, 1.0, 1.0],
+     "translational_stiffness[0]", "physical range of a stiffness"),
+    ("double_wishbone", "bushings.0.frame", ["link"], "bushings[0].frame", "got a list"),
+    ("double_wishbone", "vehicle.brakes", ["outboard"], "vehicle.brakes", "got a list"),
+    ("double_wishbone", "vehicle.wheelbase", 10 ** 400, "vehicle.wheelbase", "too large"),
+]
+
+
+@pytest.mark.parametrize("model, dotted, value, field, words", EXTRA_CASES,
+                         ids=[c[1] for c in EXTRA_CASES])
+def test_extra_blocks_are_refused_by_name(tmp_path, model, dotted, value, field, words):
+    raw = _raw(resolve_model_path(model))
+    _set(raw, dotted, copy.deepcopy(value))
+    path = tmp_path / "m.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    with pytest.raises(SuspensionDataError) as info:
+        load_suspension(str(path))
+    assert field in info.value.field and words in info.value.reason, str(info.value)
+
 
 @pytest.mark.parametrize("dotted, value, field, words", SUSPENSION_CASES,
                          ids=[c[0] + ":" + type(c[1]).__name__ for c in SUSPENSION_CASES])
