@@ -1,0 +1,565 @@
+"""Quarter-car rig for any independent hardpoint suspension.
+
+The suspension's loop-closed linkage is loaded from its SDFormat file
+(``sdf/<name>.sdf``) with Drake's :class:`~pydrake.multibody.parsing.Parser`
+on a discrete SAP plant, ball constraints included.  The rig edits the
+parsed XML in four places, and nothing else:
+
+- the ``ground`` link becomes the sprung mass (the corner mass of the rig
+  file) and its weld to the world a vertical prismatic joint
+  ``chassis_bounce`` (kept as a weld with ``chassis_fixed=True``);
+- the steering-rack slider is welded (steering held);
+- the spring's free length is set so that the design pose is the static
+  equilibrium under the corner load (the preload), computed from the
+  constrained statics of the same plant (see :func:`_DesignLoads`);
+- dampers are scaled by ``damper_scale`` (0 switches them off).
+
+The wheel carrier gets the shared thin-disc tyre; its unloaded radius is the
+data file's loaded radius plus the static deflection, so the design pose is
+the loaded pose.  The road height input is measured from the design ground
+plane (0 = design).
+
+Frames: world W (ISO 8855, z up), design pose of the data file.  Units SI.
+"""
+
+import dataclasses
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
+from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import VectorLogSink
+from scipy.linalg import null_space
+
+from drake_susp.core.errors import SimulationDivergedError, UsageError
+from drake_susp.dynamics.rig_data import RigSpec, load_rig
+from drake_susp.suspension.loader import load_suspension
+from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
+from drake_susp.suspension.sdf_model import read_sdf_constraints
+from drake_susp.suspension.topology import GROUND, MakeTopology
+
+__all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "QuarterCarResult", "RunQuarterCar",
+           "rig_energy", "lifted_positions", "check_time_step", "BOUNCE_JOINT"]
+
+BOUNCE_JOINT = "chassis_bounce"
+_NS = f"{{{DRAKE_XMLNS}}}"
+_G = 9.81
+
+
+# -- SDF edits ---------------------------------------------------------------
+def _rig_sdf_text(sdf_path, corner_mass, chassis_fixed, free_lengths, damper_scale):
+    """The linkage SDF with the rig's edits (module docstring)."""
+    ET.register_namespace("drake", DRAKE_XMLNS)
+    tree = ET.parse(sdf_path)
+    model = tree.getroot().find("model")
+    for link in model.findall("link"):
+        if link.get("name") == GROUND:
+            link.find("inertial/mass").text = repr(float(corner_mass))
+    for joint in model.findall("joint"):
+        child = joint.findtext("child")
+        if child == GROUND and joint.findtext("parent") == "world" and not chassis_fixed:
+            joint.set("name", BOUNCE_JOINT)
+            joint.set("type", "prismatic")
+            axis = ET.SubElement(joint, "axis")
+            ET.SubElement(axis, "xyz").text = "0 0 1"
+            ET.SubElement(ET.SubElement(axis, "limit"), "effort").text = "0"
+        elif joint.get("name") == "steering_rack_slider":
+            joint.set("type", "fixed")
+            for axis in joint.findall("axis"):
+                joint.remove(axis)
+    tag = f"{_NS}linear_spring_damper"
+    for e in model.findall(tag):
+        name = e.get("name")
+        if name in free_lengths:
+            e.find(f"{tag}_free_length").text = repr(float(free_lengths[name]))
+        damping = e.find(f"{tag}_damping")
+        damping.text = repr(float(damping.text) * damper_scale)
+    return ET.tostring(tree.getroot(), encoding="unicode")
+
+
+def _parse(builder, text, time_step):
+    plant = builder.AddSystem(MultibodyPlant(time_step))
+    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
+    Parser(plant).AddModelsFromString(text, "sdf")
+    plant.Finalize()
+    return plant
+
+
+# -- statics ----------------------------------------------------------------
+def _point_jacobian(plant, context, body_name, p_B):
+    body = plant.GetBodyByName(body_name)
+    return plant.CalcJacobianTranslationalVelocity(
+        context, JacobianWrtVariable.kV, body.body_frame(), np.asarray(p_B, float),
+        plant.world_frame(), plant.world_frame())
+
+
+def _point_position(plant, context, body_name, p_B):
+    body = plant.GetBodyByName(body_name)
+    return plant.CalcPointsPositions(context, body.body_frame(), np.asarray(p_B, float),
+                                     plant.world_frame()).ravel()
+
+
+def _constraint_jacobian(plant, context, balls):
+    return np.vstack([_point_jacobian(plant, context, b.body_A, b.p_AP)
+                      - _point_jacobian(plant, context, b.body_B, b.p_BQ) for b in balls])
+
+
+def _line(plant, context, s):
+    """Length [m], unit vector P->Q and d(length)/dv row of spring-damper s."""
+    P = _point_position(plant, context, s.body_A, s.p_AP)
+    Q = _point_position(plant, context, s.body_B, s.p_BQ)
+    L = np.linalg.norm(Q - P)
+    u = (Q - P) / L
+    dL = u @ (_point_jacobian(plant, context, s.body_B, s.p_BQ)
+              - _point_jacobian(plant, context, s.body_A, s.p_AP))
+    return L, u, dL
+
+
+@dataclass
+class _Tyre:
+    """Thin-disc tyre on ``body``: wheel centre ``p_BW`` and spin axis
+    ``a_B`` in the body frame, unloaded radius ``r0`` [m], radial
+    stiffness ``k`` [N/m] and damping ``c`` [N*s/m], design ground height
+    ``z0`` [m] (world)."""
+    body: str
+    p_BW: np.ndarray
+    a_B: np.ndarray
+    r0: float
+    k: float
+    c: float
+    z0: float
+
+
+def _contact_point(R_WB, p_WBo, tyre, radius):
+    """Lowest point of the wheel disc of ``radius`` [m] (world) and the wheel
+    centre."""
+    W = p_WBo + R_WB @ tyre.p_BW
+    a = R_WB @ tyre.a_B
+    d = np.array([0.0, 0.0, -1.0]) + a[2] * a
+    return W + radius * d / np.linalg.norm(d), W
+
+
+def _DesignLoads(plant, context, balls, spring, tyre_body, C_W):
+    """Spring tension T [N] and vertical tyre load W [N] that hold the
+    design pose in static equilibrium: the generalized forces of gravity,
+    spring and tyre have no component in the null space of the ball
+    constraints (the rig's two free motions)."""
+    J_c = _constraint_jacobian(plant, context, balls)
+    N = null_space(J_c, rcond=1e-9)
+    if N.shape[1] != 2:
+        raise UsageError(f"the rig has {N.shape[1]} free motions at design, expected 2 "
+                         "(body bounce and wheel travel)")
+    tau_g = plant.CalcGravityGeneralizedForces(context)
+    _, _, dL = _line(plant, context, spring)
+    body = plant.GetBodyByName(tyre_body)
+    X_WB = plant.EvalBodyPoseInWorld(context, body)
+    J_C = _point_jacobian(plant, context, tyre_body, X_WB.inverse() @ C_W)
+    A = np.column_stack([N.T @ (-dL), N.T @ J_C[2]])
+    T, W = np.linalg.solve(A, -N.T @ tau_g)
+    return float(T), float(W)
+
+
+# -- the rig -----------------------------------------------------------------
+@dataclass
+class QuarterCarRig:
+    """A built quarter-car Diagram and what its users need.
+
+    ``diagram``; ``plant`` (discrete SAP MultibodyPlant); ``spec``
+    (SuspensionSpec) and ``rig`` (RigSpec); ``time_step`` [s];
+    ``chassis_fixed``; ``balls``/``springs`` (as read from the SDF, free
+    lengths after preload); ``spring_name``; ``spring_tension_N`` at design
+    (negative = compression); ``wheel_load_N`` static vertical tyre load;
+    ``tyre`` (_Tyre); ``sprung_mass_kg``; ``q0`` design positions;
+    ``loggers`` (name -> VectorLogSink); ``road_input`` (True when the
+    diagram exports ``road_z``/``road_zdot`` input ports)."""
+    diagram: object
+    plant: object
+    spec: object
+    rig: RigSpec
+    time_step: float
+    chassis_fixed: bool
+    balls: list
+    springs: list
+    spring_name: str
+    spring_tension_N: float
+    data_free_length_m: float
+    wheel_load_N: float
+    tyre: _Tyre
+    sprung_mass_kg: float
+    q0: np.ndarray
+    loggers: dict
+    road_input: bool
+    sdf_text: str = field(repr=False, default="")
+
+    def spring(self, name=None):
+        name = name or self.spring_name
+        return next(s for s in self.springs if s.name == name)
+
+
+def _preloaded_spring(springs, spec):
+    stiff = [s for s in springs if s.stiffness > 0]
+    if len(stiff) != 1:
+        raise UsageError(f"{spec.source_file}: field 'force_elements': the quarter-car rig "
+                         f"preloads exactly one spring; found {len(stiff)}")
+    return stiff[0]
+
+
+def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_scale=1.0,
+                          tyre_damping_scale=1.0, chassis_fixed=False, log_period=1e-3,
+                          sdf_path=None, payload_kg=0.0):
+    """Build the quarter-car Diagram of suspension ``model``.
+
+    ``model``: shipped suspension name (with a shipped rig file) or a rig
+    YAML path; ``rig``: a RigSpec or rig file overriding the shipped one.
+    ``road``: None exports vector input ports ``road_z`` and ``road_zdot``
+    [m, m/s, from the design ground]; otherwise a callable
+    ``road(builder) -> (z_port, zdot_port)`` that adds the road source.
+    ``time_step`` [s] of the SAP plant; ``damper_scale`` multiplies every
+    damper (0: off); ``chassis_fixed`` welds the sprung mass to the world
+    (Fallah's rig); ``log_period`` [s] of the state and tyre loggers;
+    ``sdf_path`` overrides the shipped SDFormat file; ``payload_kg`` is
+    added to the sprung mass after the preload is set (a static load
+    increment, for sag checks).  ``tyre_damping_scale`` multiplies the
+    tyre's radial damping.  Returns a
+    :class:`QuarterCarRig`."""
+    from drake_susp.dynamics.tyre_adapter import AddTyre
+
+    if not time_step > 0:
+        raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
+                         f"got {time_step}")
+    if isinstance(rig, RigSpec):
+        rig_spec = rig
+    else:
+        rig_spec = load_rig(rig if rig is not None else model)
+    spec = load_suspension(rig_spec.suspension)
+    if spec.template != "independent":
+        raise UsageError(f"{spec.source_file}: field 'template': the quarter-car rig takes an "
+                         f"independent suspension, not '{spec.template}'")
+    sdf_path = sdf_path or shipped_sdf_path(spec.name)
+    balls, springs = read_sdf_constraints(sdf_path)
+    spring = _preloaded_spring(springs, spec)
+    wheel = spec.guided.wheels[0]
+    topology = MakeTopology(spec)
+    p_BW = topology.body(spec.guided.name).points[wheel.center_point]
+    a_B = np.asarray(wheel.spin_axis, float)
+
+    # Statics on the free rig: the preload and the tyre load at design.
+    probe_builder = DiagramBuilder()
+    probe = _parse(probe_builder, _rig_sdf_text(sdf_path, rig_spec.corner_mass, False, {}, 1.0),
+                   time_step)
+    ctx = probe.CreateDefaultContext()
+    body = probe.GetBodyByName(spec.guided.name)
+    X_WB = probe.EvalBodyPoseInWorld(ctx, body)
+    tyre = _Tyre(spec.guided.name, p_BW, a_B, wheel.loaded_radius, rig_spec.tyre_stiffness,
+                 rig_spec.tyre_damping * tyre_damping_scale, 0.0)
+    C_W, _ = _contact_point(X_WB.rotation().matrix(), X_WB.translation(), tyre,
+                            wheel.loaded_radius)
+    T, W = _DesignLoads(probe, ctx, balls, spring, spec.guided.name, C_W)
+    if W <= 0:
+        raise UsageError(f"{rig_spec.source_file}: field 'corner_mass': the design pose needs a "
+                         f"tyre load of {W:.1f} N; the corner cannot stand on its tyre")
+    L_design, _, _ = _line(probe, ctx, spring)
+    free_length = L_design - T / spring.stiffness
+    tyre.r0 = wheel.loaded_radius + W / tyre.k
+    tyre.z0 = float(C_W[2])
+
+    text = _rig_sdf_text(sdf_path, rig_spec.corner_mass + payload_kg, chassis_fixed,
+                         {spring.name: free_length}, damper_scale)
+    builder = DiagramBuilder()
+    plant = _parse(builder, text, time_step)
+    plant.set_name("plant")
+    tyre_sys = AddTyre(builder, plant, tyre)
+    if road is None:
+        builder.ExportInput(tyre_sys.GetInputPort("road_z"), "road_z")
+        builder.ExportInput(tyre_sys.GetInputPort("road_zdot"), "road_zdot")
+    else:
+        z_port, zdot_port = road(builder)
+        builder.Connect(z_port, tyre_sys.GetInputPort("road_z"))
+        builder.Connect(zdot_port, tyre_sys.GetInputPort("road_zdot"))
+    loggers = {}
+    if road is not None:
+        sink = builder.AddSystem(VectorLogSink(1, log_period))
+        sink.set_name("log_road_z")
+        builder.Connect(z_port, sink.get_input_port())
+        loggers["road_z"] = sink
+    for name, port in (("state", plant.get_state_output_port()),
+                       ("tyre_force", tyre_sys.GetOutputPort("contact_force_N"))):
+        sink = builder.AddSystem(VectorLogSink(port.size(), log_period))
+        sink.set_name(f"log_{name}")
+        builder.Connect(port, sink.get_input_port())
+        loggers[name] = sink
+    diagram = builder.Build()
+    rig_springs = [dataclasses.replace(
+        d, free_length=free_length if d.name == spring.name else d.free_length,
+        damping=d.damping * damper_scale) for d in springs]
+    return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
+                         rig_springs, spring.name, T, spring.free_length, W, tyre,
+                         rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
+                         road is None, text)
+
+
+# -- initial conditions, energy and checks ---------------------------------
+def lifted_positions(plant, q, dz):
+    """Positions ``q`` with the whole rig (sprung mass and linkage) moved up
+    by ``dz`` [m]: the bounce joint and every free body's z."""
+    q = np.array(q, float)
+    if plant.HasJointNamed(BOUNCE_JOINT):
+        q[plant.GetJointByName(BOUNCE_JOINT).position_start()] += dz
+    for body_index in plant.GetFloatingBaseBodies():
+        body = plant.get_body(body_index)
+        q[body.floating_positions_start() + (6 if body.has_quaternion_dofs() else 5)] += dz
+    return q
+
+
+def rig_energy(rig, plant_context, road_z=0.0):
+    """Kinetic + gravity + spring + top-mount + tyre potential energy [J] of
+    the rig at ``plant_context`` over a road at height ``road_z`` [m from
+    design].  (Drake's CalcPotentialEnergy does not cover the rpy bushing.)"""
+    from pydrake.math import RollPitchYaw
+    from pydrake.multibody.tree import BodyIndex, ForceElementIndex, LinearBushingRollPitchYaw
+
+    plant, ctx = rig.plant, plant_context
+    E = plant.CalcKineticEnergy(ctx)
+    g = -plant.gravity_field().gravity_vector()[2]
+    for i in range(1, plant.num_bodies()):
+        body = plant.get_body(BodyIndex(i))
+        E += body.default_mass() * g * (
+            plant.EvalBodyPoseInWorld(ctx, body) @ body.default_com())[2]
+    for s in rig.springs:
+        L, _, _ = _line(plant, ctx, s)
+        E += 0.5 * s.stiffness * (L - s.free_length) ** 2
+    for i in range(plant.num_force_elements()):
+        f = plant.get_force_element(ForceElementIndex(i))
+        if isinstance(f, LinearBushingRollPitchYaw):
+            rpy = RollPitchYaw(f.frameC().CalcPose(ctx, f.frameA()).rotation()).vector()
+            E += 0.5 * np.dot(f.torque_stiffness_constants(), rpy ** 2)
+    return E + 0.5 * rig.tyre.k * _tyre_deflection(rig, ctx, road_z) ** 2
+
+
+def _tyre_deflection(rig, plant_context, road_z):
+    body = rig.plant.GetBodyByName(rig.tyre.body)
+    X_WB = rig.plant.EvalBodyPoseInWorld(plant_context, body)
+    C, _ = _contact_point(X_WB.rotation().matrix(), X_WB.translation(), rig.tyre, rig.tyre.r0)
+    return max(0.0, rig.tyre.z0 + road_z - C[2])
+
+
+def check_time_step(rig):
+    """Refuse a time step too large for the stiffest element: every element's
+    k/m must stay below (2/dt)^2 (the explicit stability bound of its
+    oscillator).  Checked: the tyre on the unsprung mass and the spring's
+    wheel rate on the unsprung mass.  Raises UsageError naming the
+    element."""
+    dt = rig.time_step
+    m_u = _unsprung_mass(rig)
+    s = rig.spring()
+    ctx = rig.plant.CreateDefaultContext()
+    limit = (2.0 / dt) ** 2
+    for name, k in (("tyre radial stiffness", rig.tyre.k), (f"spring '{s.name}'", s.stiffness)):
+        if k / m_u > limit:
+            raise UsageError(f"{rig.rig.source_file}: field 'dt': {dt:g} s is too large for the "
+                             f"{name} ({k:.4g} N/m on {m_u:.3g} kg: k/m = {k / m_u:.4g} s^-2 "
+                             f"> (2/dt)^2 = {limit:.4g}); use dt < {2 * np.sqrt(m_u / k):.3g} s")
+    del ctx
+
+
+def _unsprung_mass(rig):
+    plant = rig.plant
+    ground = plant.GetBodyByName(GROUND)
+    total = 0.0
+    for i in range(1, plant.num_bodies()):
+        b = plant.get_body(type(ground.index())(i))
+        if b.index() != ground.index():
+            total += b.default_mass()
+    return total
+
+
+# -- simulation --------------------------------------------------------------
+@dataclass
+class QuarterCarResult:
+    """Uniformly sampled signals of a quarter-car run.
+
+    ``columns``: name -> (N,) array, units in the names: ``time_s``,
+    ``body_z_mm`` (sprung-mass displacement from design), ``body_vz_mps``,
+    ``body_az_mps2``, ``wheel_z_mm`` (wheel-centre vertical displacement),
+    ``wheel_travel_mm`` (wheel centre relative to the body, bump +),
+    ``spring_force_N``/``damper_force_N`` (compression positive),
+    ``tyre_force_N``, ``in_contact``, ``road_z_mm``,
+    ``constraint_drift_mm`` (largest ball-constraint gap), ``energy_J``.
+    ``wall_time_s`` of the simulation (not of the post-processing)."""
+    columns: dict
+    wall_time_s: float
+    rig: QuarterCarRig = field(repr=False, default=None)
+
+
+def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3):
+    """Simulate ``rig`` for ``duration`` [s] from the design pose lifted by
+    ``dz0`` [m]; exported road ports (``road=None``) are held flat.  Raises
+    SimulationDivergedError on a non-finite state or a constraint drift over
+    ``drift_limit_m``.  Returns a :class:`QuarterCarResult`."""
+    import time
+
+    from pydrake.systems.analysis import Simulator
+
+    if not (np.isfinite(duration) and duration > 0):
+        raise UsageError(f"field 'duration': must be a finite number > 0, got {duration}")
+    check_time_step(rig)
+    diagram, plant = rig.diagram, rig.plant
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    plant_ctx = plant.GetMyMutableContextFromRoot(context)
+    plant.SetPositions(plant_ctx, lifted_positions(plant, rig.q0, dz0))
+    if rig.road_input:
+        diagram.GetInputPort("road_z").FixValue(context, [0.0])
+        diagram.GetInputPort("road_zdot").FixValue(context, [0.0])
+    simulator.Initialize()
+    chunks = max(1, int(round(duration / 0.05)))
+    t_wall = time.perf_counter()
+    for k in range(1, chunks + 1):
+        simulator.AdvanceTo(duration * k / chunks)
+        x = plant.GetPositionsAndVelocities(plant_ctx)
+        if not np.all(np.isfinite(x)):
+            raise SimulationDivergedError(f"{rig.spec.name}: field 'state': the simulation "
+                                          f"diverged at t = {context.get_time():.3f} s (NaN)")
+        drift = _max_drift(rig, plant_ctx)
+        if drift > drift_limit_m:
+            raise SimulationDivergedError(
+                f"{rig.spec.name}: field 'constraint_drift': {drift * 1e3:.3g} mm at t = "
+                f"{context.get_time():.3f} s exceeds {drift_limit_m * 1e3:g} mm; reduce dt")
+        if progress is not None:
+            progress(k, chunks)
+    wall = time.perf_counter() - t_wall
+    columns = _signals(rig, simulator)
+    return QuarterCarResult(columns, wall, rig)
+
+
+def _max_drift(rig, plant_ctx):
+    plant = rig.plant
+    return max(np.linalg.norm(_point_position(plant, plant_ctx, b.body_A, b.p_AP)
+                              - _point_position(plant, plant_ctx, b.body_B, b.p_BQ))
+               for b in rig.balls)
+
+
+def _signals(rig, simulator):
+    """Post-process the logged states into :class:`QuarterCarResult` columns."""
+    plant, diagram = rig.plant, rig.diagram
+    context = simulator.get_context()
+    log = rig.loggers["state"].FindLog(context)
+    t = log.sample_times()
+    X = log.data()
+    F_t = rig.loggers["tyre_force"].FindLog(context).data()[0]
+    Z_r = rig.loggers["road_z"].FindLog(context).data()[0] if "road_z" in rig.loggers \
+        else np.zeros(t.size)
+    ctx = plant.CreateDefaultContext()
+    n_q = plant.num_positions()
+    body = plant.GetBodyByName(rig.tyre.body)
+    ground = plant.GetBodyByName(GROUND)
+    s = rig.spring()
+    dampers = [d for d in rig.springs if d.damping > 0]
+    cols = {k: np.zeros(t.size) for k in (
+        "body_z_mm", "body_vz_mps", "wheel_z_mm", "wheel_travel_mm", "spring_force_N",
+        "damper_force_N", "road_z_mm", "constraint_drift_mm", "energy_J")}
+    plant.SetPositions(ctx, rig.q0)
+    z_b0 = plant.EvalBodyPoseInWorld(ctx, ground).translation()[2]
+    W0 = (plant.EvalBodyPoseInWorld(ctx, body) @ rig.tyre.p_BW)[2]
+    for i in range(t.size):
+        plant.SetPositionsAndVelocities(ctx, X[:, i])
+        zb = plant.EvalBodyPoseInWorld(ctx, ground).translation()[2] - z_b0
+        vb = plant.EvalBodySpatialVelocityInWorld(ctx, ground).translational()[2]
+        zw = (plant.EvalBodyPoseInWorld(ctx, body) @ rig.tyre.p_BW)[2] - W0
+        zr = Z_r[i]
+        v = X[n_q:, i]
+        L, _, dL = _line(plant, ctx, s)
+        cols["body_z_mm"][i] = zb * 1e3
+        cols["body_vz_mps"][i] = vb
+        cols["wheel_z_mm"][i] = zw * 1e3
+        cols["wheel_travel_mm"][i] = (zw - zb) * 1e3
+        cols["spring_force_N"][i] = -(s.stiffness * (L - s.free_length) + s.damping * (dL @ v))
+        cols["damper_force_N"][i] = -sum(d.damping * (_line(plant, ctx, d)[2] @ v)
+                                         for d in dampers if d.stiffness == 0)
+        cols["road_z_mm"][i] = zr * 1e3
+        cols["constraint_drift_mm"][i] = _max_drift(rig, ctx) * 1e3
+        cols["energy_J"][i] = rig_energy(rig, ctx, zr)
+    cols["body_az_mps2"] = np.gradient(cols["body_vz_mps"], t) if t.size > 1 else 0 * t
+    cols["tyre_force_N"] = np.asarray(F_t, float)
+    cols["in_contact"] = (cols["tyre_force_N"] > 0).astype(float)
+    order = ["body_z_mm", "body_vz_mps", "body_az_mps2", "wheel_z_mm", "wheel_travel_mm",
+             "spring_force_N", "damper_force_N", "tyre_force_N", "in_contact", "road_z_mm",
+             "constraint_drift_mm", "energy_J"]
+    out = {"time_s": t}
+    out.update({k: cols[k] for k in order})
+    del diagram
+    return out
+
+
+# -- modal analysis of the loop-closed rig ------------------------------------
+@dataclass
+class QuarterCarModes:
+    """Undamped modes of the rig about the design pose, in the coordinates
+    (body z, wheel-centre z) [m].
+
+    ``frequencies_hz`` (bounce, wheel hop), ``mass_matrix`` [kg] (the
+    plant's mass matrix reduced onto the two free motions of the loop-closed
+    linkage), ``stiffness_matrix`` [N/m] (wheel rate ``wheel_rate_N_per_m``
+    from the kinematic spring motion ratio with its geometric term, in series
+    with the tyre rate), ``spring_motion_ratio`` and its derivative
+    ``dMR_ds_per_m``."""
+    frequencies_hz: np.ndarray
+    mass_matrix: np.ndarray
+    stiffness_matrix: np.ndarray
+    wheel_rate_N_per_m: float
+    spring_motion_ratio: float
+    dMR_ds_per_m: float
+
+
+def spring_motion_ratio(spec, spring_name, h=1e-3):
+    """Spring motion ratio MR = dl/ds and dMR/ds [1/m] at design, from a
+    kinematic sweep of ``spec`` (central differences over +-``h`` [m])."""
+    from drake_susp.kinematics.sweep import RunKinematicSweep
+    from drake_susp.suspension.model import MakeSuspensionModel
+
+    model = MakeSuspensionModel(spec)
+    cols = RunKinematicSweep(model, np.array([-h, 0.0, h]), poses=False).columns
+    key = "spring_motion_ratio" if "spring_motion_ratio" in cols else \
+        f"{spring_name}_motion_ratio"
+    mr = cols[key]            # rows: -h, design, +h
+    return float(mr[1]), float((mr[2] - mr[0]) / (2 * h))
+
+
+def QuarterCarModalAnalysis(rig):
+    """Modes of ``rig`` (a free, not chassis-fixed, QuarterCarRig): the
+    plant's mass matrix on the null space of the ball constraints, and the
+    kinematic wheel rate.  Independent of the time stepping."""
+    from drake_susp.kinematics.metrics import wheel_rate
+
+    if rig.chassis_fixed:
+        raise UsageError("modal analysis needs the free (not chassis-fixed) rig")
+    plant = rig.plant
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, rig.q0)
+    N = null_space(_constraint_jacobian(plant, ctx, rig.balls), rcond=1e-9)
+    J_b = _point_jacobian(plant, ctx, GROUND, np.zeros(3))[2]
+    J_w = _point_jacobian(plant, ctx, rig.tyre.body, rig.tyre.p_BW)[2]
+    B = N @ np.linalg.inv(np.vstack([J_b @ N, J_w @ N]))
+    M = B.T @ plant.CalcMassMatrix(ctx) @ B
+    s = rig.spring()
+    MR, dMR = spring_motion_ratio(rig.spec, s.name)
+    K_w = float(wheel_rate(s.stiffness, MR, rig.spring_tension_N, dMR))
+    K = np.array([[K_w, -K_w], [-K_w, K_w + rig.tyre.k]])
+    w2 = np.sort(np.real(np.linalg.eigvals(np.linalg.solve(M, K))))
+    return QuarterCarModes(np.sqrt(w2) / (2 * np.pi), M, K, K_w, MR, dMR)
+
+
+def fit_free_decay_hz(t, x, n_modes=2):
+    """Natural frequencies [Hz] of a free decay: a linear map fitted by least
+    squares to the sampled states ``x`` (rows: coordinates and their rates,
+    columns: samples at uniform ``t``), x[k+1] = A x[k]; the undamped
+    frequencies |ln(lambda)|/(2 pi dt) of A, lowest first."""
+    X0, X1 = x[:, :-1], x[:, 1:]
+    A = X1 @ np.linalg.pinv(X0)
+    dt = t[1] - t[0]
+    s = np.log(np.linalg.eigvals(A).astype(complex)) / dt
+    s = s[np.imag(s) > 0]
+    return np.sort(np.abs(s))[:n_modes] / (2 * np.pi)

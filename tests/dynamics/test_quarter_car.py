@@ -1,0 +1,160 @@
+"""Quarter-car rig: statics, modes, energy, loop closure, determinism, lift-off
+and bad input, on the SDF-loaded SAP plant."""
+
+import numpy as np
+import pytest
+
+from drake_susp.core.errors import UsageError
+from drake_susp.dynamics.quarter_car import (MakeQuarterCarDiagram, QuarterCarModalAnalysis,
+                                             RunQuarterCar, fit_free_decay_hz, rig_energy)
+from drake_susp.dynamics.rig_data import load_rig
+from drake_susp.suspension.sdf_export import shipped_sdf_path
+
+G = 9.81
+RIGS = ("five_link", "macpherson_405")
+
+
+def _total_mass(plant):
+    from pydrake.multibody.tree import BodyIndex
+    return sum(plant.get_body(BodyIndex(i)).default_mass() for i in range(1, plant.num_bodies()))
+
+
+@pytest.fixture(scope="module", params=RIGS)
+def free_decay(request):
+    """Dampers and tyre damping off, released 5 mm above design."""
+    rig = MakeQuarterCarDiagram(request.param, damper_scale=0.0, tyre_damping_scale=0.0)
+    return rig, RunQuarterCar(rig, 3.0, dz0=0.005)
+
+
+@pytest.mark.parametrize("name", RIGS)
+def test_design_pose_is_static_equilibrium(name):
+    rig = MakeQuarterCarDiagram(name)
+    # The prismatic joint takes no vertical load: the tyre carries all of it.
+    assert rig.wheel_load_N == pytest.approx(_total_mass(rig.plant) * G, rel=1e-9)
+    c = RunQuarterCar(rig, 1.0).columns
+    assert np.max(np.abs(c["body_z_mm"])) < 0.02
+    assert np.max(np.abs(c["wheel_travel_mm"])) < 0.02
+    assert np.max(c["constraint_drift_mm"]) < 0.01
+    # The spring's preload is what the statics asked for.
+    assert np.mean(c["spring_force_N"]) == pytest.approx(-rig.spring_tension_N, rel=1e-5)
+
+
+@pytest.mark.parametrize("name", RIGS)
+def test_sag_under_load_matches_wheel_rate(name):
+    """Sag of the sprung mass under a 5 % load step = dW (1/K_w + 1/k_t),
+    K_w from the kinematic motion ratio with its geometric term."""
+    base = MakeQuarterCarDiagram(name)
+    payload = 0.05 * base.sprung_mass_kg
+    rig = MakeQuarterCarDiagram(name, payload_kg=payload, damper_scale=2.0)
+    modes = QuarterCarModalAnalysis(base)
+    c = RunQuarterCar(rig, 4.0).columns
+    sag = -np.mean(c["body_z_mm"][-200:]) * 1e-3
+    expected = payload * G * (1 / modes.wheel_rate_N_per_m + 1 / rig.tyre.k)
+    assert sag == pytest.approx(expected, rel=0.01)
+    # The geometric term matters at this tolerance for the five-link.
+    if name == "five_link":
+        s = base.spring()
+        no_geometry = payload * G * (1 / (s.stiffness * modes.spring_motion_ratio ** 2)
+                                     + 1 / rig.tyre.k)
+        assert abs(sag / no_geometry - 1) > abs(sag / expected - 1)
+
+
+def test_free_decay_frequencies_match_modal_analysis(free_decay):
+    rig, result = free_decay
+    c = result.columns
+    t = c["time_s"]
+    zb, zw = c["body_z_mm"] * 1e-3, c["wheel_z_mm"] * 1e-3
+    x = np.vstack([zb, zw, np.gradient(zb, t), np.gradient(zw, t)])
+    fitted = fit_free_decay_hz(t, x)
+    modal = QuarterCarModalAnalysis(rig).frequencies_hz
+    np.testing.assert_allclose(fitted, modal, rtol=0.02)
+    assert 0.8 < modal[0] < 2.0 and 8.0 < modal[1] < 30.0    # bounce, wheel hop
+
+
+def test_constraint_drift_logged_and_small(free_decay):
+    _, result = free_decay
+    assert np.max(result.columns["constraint_drift_mm"]) < 0.01
+
+
+def test_energy_conserved_without_dampers():
+    """Dampers off, flat road: the oscillation energy (above the design
+    equilibrium) drifts < 0.5 % over 5 s (dt = 0.5 ms; means over 0.5 s
+    windows, which average out the step's bounded energy oscillation)."""
+    rig = MakeQuarterCarDiagram("five_link", damper_scale=0.0, tyre_damping_scale=0.0,
+                                time_step=5e-4)
+    c = RunQuarterCar(rig, 5.0, dz0=0.005).columns
+    ctx = rig.plant.CreateDefaultContext()
+    rig.plant.SetPositions(ctx, rig.q0)
+    E = c["energy_J"] - rig_energy(rig, ctx)
+    n = 1000
+    first, last = np.mean(E[:n]), np.mean(E[-n:])
+    assert abs(last - first) / first < 0.005
+    # A rigid lift by dz within contact stores M g dz - (k d0 dz - k dz^2/2)
+    # = k_t dz^2 / 2, since k_t d0 = M g.
+    assert E[0] == pytest.approx(0.5 * rig.tyre.k * 0.005 ** 2, rel=1e-6)
+
+
+def test_dampers_dissipate():
+    rig = MakeQuarterCarDiagram("five_link")
+    c = RunQuarterCar(rig, 2.0, dz0=0.005).columns
+    E = c["energy_J"]
+    assert E[-1] < E[0] - 0.9 * (E[0] - np.min(E))
+
+
+def test_lift_off_and_no_tension():
+    """A 40 mm drop: the tyre leaves the road (static deflection ~17 mm),
+    never pulls, and lands."""
+    rig = MakeQuarterCarDiagram("five_link")
+    c = RunQuarterCar(rig, 1.0, dz0=0.040).columns
+    assert np.min(c["tyre_force_N"]) >= 0.0
+    assert c["in_contact"][0] == 0.0 and c["in_contact"][-1] == 1.0
+    assert np.max(c["tyre_force_N"]) > rig.wheel_load_N
+
+
+def test_deterministic():
+    rig = MakeQuarterCarDiagram("five_link")
+    a = RunQuarterCar(rig, 0.3, dz0=0.01).columns
+    b = RunQuarterCar(MakeQuarterCarDiagram("five_link"), 0.3, dz0=0.01).columns
+    for k in a:
+        assert a[k].tobytes() == b[k].tobytes(), k
+
+
+def test_chassis_fixed_keeps_body_still():
+    rig = MakeQuarterCarDiagram("macpherson_405", chassis_fixed=True)
+    assert not rig.plant.HasJointNamed("chassis_bounce")
+    c = RunQuarterCar(rig, 0.2, dz0=0.0).columns
+    assert np.all(c["body_z_mm"] == 0.0)
+
+
+def test_dt_too_large_names_the_element():
+    rig = MakeQuarterCarDiagram("five_link", time_step=0.05)
+    with pytest.raises(UsageError, match="tyre radial stiffness"):
+        RunQuarterCar(rig, 0.1)
+
+
+def test_rig_file_errors(tmp_path):
+    bad = tmp_path / "rig.yaml"
+    bad.write_text("suspension: five_link\nunits: {length: m, mass: kg, stiffness: N/m, "
+                   "damping: N*s/m}\ncorner_mass: -3\ntyre: {radial_stiffness: 1.0e5, "
+                   "radial_damping: 0}\n")
+    with pytest.raises(UsageError.__mro__[1].__mro__[0]) as info:   # DrakeSuspError
+        load_rig(bad)
+    assert "corner_mass" in str(info.value) and str(bad) in str(info.value)
+    with pytest.raises(ValueError, match="no shipped quarter-car rig"):
+        load_rig("axle_2s1c")
+
+
+def test_user_rig_file_loads_user_suspension(tmp_path):
+    """A user's rig file pointing at a copied hardpoint file builds the same
+    rig as the shipped one."""
+    import shutil
+    from drake_susp.suspension.loader import resolve_model_path
+    shutil.copy(resolve_model_path("macpherson_405"), tmp_path / "my_strut.yaml")
+    (tmp_path / "my_rig.yaml").write_text(
+        "suspension: my_strut.yaml\nunits: {length: m, mass: kg, stiffness: N/m, "
+        "damping: N*s/m}\ncorner_mass: 300.0\ntyre: {radial_stiffness: 200000.0, "
+        "radial_damping: 100.0}\n")
+    user = MakeQuarterCarDiagram(str(tmp_path / "my_rig.yaml"),
+                                 sdf_path=shipped_sdf_path("macpherson_405"))
+    shipped = MakeQuarterCarDiagram("macpherson_405")
+    assert user.spring_tension_N == pytest.approx(shipped.spring_tension_N, rel=1e-12)
