@@ -36,6 +36,7 @@ from scipy.linalg import null_space
 
 from drake_susp.core.errors import SimulationDivergedError, UsageError
 from drake_susp.dynamics.rig_data import RigSpec, load_rig
+from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
 from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
@@ -133,13 +134,38 @@ class _Tyre:
     z0: float
 
 
-def _contact_point(R_WB, p_WBo, tyre, radius):
-    """Lowest point of the wheel disc of ``radius`` [m] (world) and the wheel
-    centre."""
-    W = p_WBo + R_WB @ tyre.p_BW
-    a = R_WB @ tyre.a_B
-    d = np.array([0.0, 0.0, -1.0]) + a[2] * a
-    return W + radius * d / np.linalg.norm(d), W
+def _contact_point(X_WB, tyre, radius):
+    """Lowest point of the wheel disc of ``radius`` [m] (world), from the
+    shared thin-disc geometry."""
+    R = X_WB.rotation().matrix()
+    a = R @ tyre.a_B
+    return thin_disc_contact(X_WB.translation() + R @ tyre.p_BW, a / np.linalg.norm(a), 0.0,
+                             radius).p_WP
+
+
+def AddTyre(builder, plant, tyre):
+    """Add the shared thin-disc tyre (:class:`TyreForceSystem`) of ``tyre``
+    on ``plant`` and connect it.  Returns (tyre system, road_z input port,
+    road_zdot input port); road_z is measured from the design ground
+    height ``tyre.z0`` (a constant added here)."""
+    from pydrake.systems.primitives import Adder, ConstantVectorSource
+
+    body = plant.GetBodyByName(tyre.body)
+    wheel = TyreWheel(int(body.index()), tuple(tyre.p_BW), tuple(tyre.a_B),
+                      TyreParams(tyre.k, tyre.c, tyre.r0), name=tyre.body)
+    sys = builder.AddSystem(TyreForceSystem(wheel))
+    sys.set_name("tyre")
+    builder.Connect(plant.get_body_poses_output_port(), sys.GetInputPort("body_poses"))
+    builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                    sys.GetInputPort("body_spatial_velocities"))
+    builder.Connect(sys.GetOutputPort("spatial_forces"),
+                    plant.get_applied_spatial_force_input_port())
+    ground = builder.AddSystem(ConstantVectorSource([tyre.z0]))
+    ground.set_name("design_ground_height")
+    add = builder.AddSystem(Adder(2, 1))
+    builder.Connect(ground.get_output_port(), add.get_input_port(1))
+    builder.Connect(add.get_output_port(), sys.GetInputPort("road_z"))
+    return sys, add.get_input_port(0), sys.GetInputPort("road_zdot")
 
 
 def _DesignLoads(plant, context, balls, spring, tyre_body, C_W):
@@ -225,8 +251,6 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_sca
     increment, for sag checks).  ``tyre_damping_scale`` multiplies the
     tyre's radial damping.  Returns a
     :class:`QuarterCarRig`."""
-    from drake_susp.dynamics.tyre_adapter import AddTyre
-
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
                          f"got {time_step}")
@@ -255,8 +279,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_sca
     X_WB = probe.EvalBodyPoseInWorld(ctx, body)
     tyre = _Tyre(spec.guided.name, p_BW, a_B, wheel.loaded_radius, rig_spec.tyre_stiffness,
                  rig_spec.tyre_damping * tyre_damping_scale, 0.0)
-    C_W, _ = _contact_point(X_WB.rotation().matrix(), X_WB.translation(), tyre,
-                            wheel.loaded_radius)
+    C_W = _contact_point(X_WB, tyre, wheel.loaded_radius)
     T, W = _DesignLoads(probe, ctx, balls, spring, spec.guided.name, C_W)
     if W <= 0:
         raise UsageError(f"{rig_spec.source_file}: field 'corner_mass': the design pose needs a "
@@ -271,14 +294,14 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_sca
     builder = DiagramBuilder()
     plant = _parse(builder, text, time_step)
     plant.set_name("plant")
-    tyre_sys = AddTyre(builder, plant, tyre)
+    tyre_sys, z_in, zdot_in = AddTyre(builder, plant, tyre)
     if road is None:
-        builder.ExportInput(tyre_sys.GetInputPort("road_z"), "road_z")
-        builder.ExportInput(tyre_sys.GetInputPort("road_zdot"), "road_zdot")
+        builder.ExportInput(z_in, "road_z")
+        builder.ExportInput(zdot_in, "road_zdot")
     else:
         z_port, zdot_port = road(builder)
-        builder.Connect(z_port, tyre_sys.GetInputPort("road_z"))
-        builder.Connect(zdot_port, tyre_sys.GetInputPort("road_zdot"))
+        builder.Connect(z_port, z_in)
+        builder.Connect(zdot_port, zdot_in)
     loggers = {}
     if road is not None:
         sink = builder.AddSystem(VectorLogSink(1, log_period))
@@ -342,7 +365,7 @@ def rig_energy(rig, plant_context, road_z=0.0):
 def _tyre_deflection(rig, plant_context, road_z):
     body = rig.plant.GetBodyByName(rig.tyre.body)
     X_WB = rig.plant.EvalBodyPoseInWorld(plant_context, body)
-    C, _ = _contact_point(X_WB.rotation().matrix(), X_WB.translation(), rig.tyre, rig.tyre.r0)
+    C = _contact_point(X_WB, rig.tyre, rig.tyre.r0)
     return max(0.0, rig.tyre.z0 + road_z - C[2])
 
 
