@@ -35,14 +35,17 @@ from pydrake.systems.primitives import VectorLogSink
 from scipy.linalg import null_space
 
 from drake_susp.core.errors import SimulationDivergedError, UsageError
+from drake_susp.dynamics.log import SimulationLog, run_metadata
 from drake_susp.dynamics.rig_data import RigSpec, load_rig
+from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
 from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
 from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.suspension.topology import GROUND, MakeTopology
 
-__all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "QuarterCarResult", "RunQuarterCar",
+__all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
+           "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis", "fit_free_decay_hz",
            "rig_energy", "lifted_positions", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
@@ -218,6 +221,8 @@ class QuarterCarRig:
     q0: np.ndarray
     loggers: dict
     road_input: bool
+    road: object = None
+    speed_mps: float = 0.0
     sdf_text: str = field(repr=False, default="")
 
     def spring(self, name=None):
@@ -233,16 +238,17 @@ def _preloaded_spring(springs, spec):
     return stiff[0]
 
 
-def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_scale=1.0,
-                          tyre_damping_scale=1.0, chassis_fixed=False, log_period=1e-3,
-                          sdf_path=None, payload_kg=0.0):
+def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s=None,
+                          time_step=1e-3, damper_scale=1.0, tyre_damping_scale=1.0,
+                          chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0):
     """Build the quarter-car Diagram of suspension ``model``.
 
     ``model``: shipped suspension name (with a shipped rig file) or a rig
     YAML path; ``rig``: a RigSpec or rig file overriding the shipped one.
     ``road``: None exports vector input ports ``road_z`` and ``road_zdot``
-    [m, m/s, from the design ground]; otherwise a callable
-    ``road(builder) -> (z_port, zdot_port)`` that adds the road source.
+    [m, m/s, from the design ground]; otherwise a RoadSpec or its text
+    (:func:`~drake_susp.dynamics.road.parse_road_spec`), played at
+    ``speed_mps`` [m/s] over ``duration_s`` [s] on the wheel's track.
     ``time_step`` [s] of the SAP plant; ``damper_scale`` multiplies every
     damper (0: off); ``chassis_fixed`` welds the sprung mass to the world
     (Fallah's rig); ``log_period`` [s] of the state and tyre loggers;
@@ -299,10 +305,16 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_sca
         builder.ExportInput(z_in, "road_z")
         builder.ExportInput(zdot_in, "road_zdot")
     else:
-        z_port, zdot_port = road(builder)
+        if duration_s is None:
+            raise UsageError("field 'duration': a road needs the run's duration")
+        source = MakeRoadSource(builder, road, speed_mps, duration_s, tracks=(wheel.side,))
+        z_port = source.GetOutputPort("road_z")
+        zdot_port = source.GetOutputPort("road_zdot")
         builder.Connect(z_port, z_in)
         builder.Connect(zdot_port, zdot_in)
     loggers = {}
+    road_spec = None if road is None else (
+        parse_road_spec(road) if isinstance(road, str) else road)
     if road is not None:
         sink = builder.AddSystem(VectorLogSink(1, log_period))
         sink.set_name("log_road_z")
@@ -321,7 +333,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, time_step=1e-3, damper_sca
     return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
                          rig_springs, spring.name, T, spring.free_length, W, tyre,
                          rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
-                         road is None, text)
+                         road is None, road_spec, float(speed_mps), text)
 
 
 # -- initial conditions, energy and checks ---------------------------------
@@ -400,28 +412,43 @@ def _unsprung_mass(rig):
 
 
 # -- simulation --------------------------------------------------------------
-@dataclass
-class QuarterCarResult:
-    """Uniformly sampled signals of a quarter-car run.
+#: Columns of a quarter-car log (SimulationLog), units in the names:
+#: sprung-mass displacement from design, its velocity and acceleration; the
+#: wheel centre's displacement and its travel relative to the body (bump
+#: +); spring (with its own damping) and damper forces, compression +; tyre
+#: force and contact flag; road height; the largest ball-constraint gap;
+#: the rig's total energy.
+LOG_COLUMNS = ("body_z_m", "body_vz_mps", "body_az_mps2", "wheel_z_m", "wheel_travel_m",
+               "spring_force_N", "damper_force_N", "tyre_force_N", "in_contact_1", "road_z_m",
+               "constraint_drift_m", "energy_J")
 
-    ``columns``: name -> (N,) array, units in the names: ``time_s``,
-    ``body_z_mm`` (sprung-mass displacement from design), ``body_vz_mps``,
-    ``body_az_mps2``, ``wheel_z_mm`` (wheel-centre vertical displacement),
-    ``wheel_travel_mm`` (wheel centre relative to the body, bump +),
-    ``spring_force_N``/``damper_force_N`` (compression positive),
-    ``tyre_force_N``, ``in_contact``, ``road_z_mm``,
-    ``constraint_drift_mm`` (largest ball-constraint gap), ``energy_J``.
-    ``wall_time_s`` of the simulation (not of the post-processing)."""
-    columns: dict
-    wall_time_s: float
-    rig: QuarterCarRig = field(repr=False, default=None)
+
+@dataclass
+class QuarterCarRun:
+    """A quarter-car run: ``log`` (SimulationLog, :data:`LOG_COLUMNS`) and
+    ``states`` (plant positions and velocities, one column per log sample,
+    for animation)."""
+    log: SimulationLog
+    states: np.ndarray = field(repr=False)
+
+    @property
+    def columns(self):
+        return self.log.columns
+
+    @property
+    def t_s(self):
+        return self.log.t_s
 
 
 def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3):
     """Simulate ``rig`` for ``duration`` [s] from the design pose lifted by
     ``dz0`` [m]; exported road ports (``road=None``) are held flat.  Raises
     SimulationDivergedError on a non-finite state or a constraint drift over
-    ``drift_limit_m``.  Returns a :class:`QuarterCarResult`."""
+    ``drift_limit_m`` (checked every 50 ms).  Returns a
+    :class:`~drake_susp.dynamics.log.SimulationLog` with :data:`LOG_COLUMNS`
+    sampled at the rig's log period; ``metadata['wall_time_s']`` is the
+    simulation's wall time (post-processing excluded); returned in a
+    :class:`QuarterCarRun` with the sampled plant states."""
     import time
 
     from pydrake.systems.analysis import Simulator
@@ -454,8 +481,20 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3):
         if progress is not None:
             progress(k, chunks)
     wall = time.perf_counter() - t_wall
-    columns = _signals(rig, simulator)
-    return QuarterCarResult(columns, wall, rig)
+    t, columns, states = _signals(rig, simulator)
+    meta = run_metadata(rig.spec.name, data_file=rig.spec.source_file,
+                        parameters={"duration_s": duration, "dz0_m": dz0,
+                                    "corner_mass_kg": rig.sprung_mass_kg,
+                                    "rig_file": rig.rig.source_file,
+                                    "chassis_fixed": rig.chassis_fixed,
+                                    "speed_mps": rig.speed_mps,
+                                    "spring_preload_N": -rig.spring_tension_N,
+                                    "static_tyre_load_N": rig.wheel_load_N},
+                        road=rig.road, dt_s=float(t[1] - t[0]) if t.size > 1 else None,
+                        integrator={"name": "MultibodyPlant discrete SAP",
+                                    "time_step_s": rig.time_step},
+                        wall_time_s=wall)
+    return QuarterCarRun(SimulationLog(t, columns, meta), states)
 
 
 def _max_drift(rig, plant_ctx):
@@ -481,9 +520,7 @@ def _signals(rig, simulator):
     ground = plant.GetBodyByName(GROUND)
     s = rig.spring()
     dampers = [d for d in rig.springs if d.damping > 0]
-    cols = {k: np.zeros(t.size) for k in (
-        "body_z_mm", "body_vz_mps", "wheel_z_mm", "wheel_travel_mm", "spring_force_N",
-        "damper_force_N", "road_z_mm", "constraint_drift_mm", "energy_J")}
+    cols = {k: np.zeros(t.size) for k in LOG_COLUMNS}
     plant.SetPositions(ctx, rig.q0)
     z_b0 = plant.EvalBodyPoseInWorld(ctx, ground).translation()[2]
     W0 = (plant.EvalBodyPoseInWorld(ctx, body) @ rig.tyre.p_BW)[2]
@@ -495,26 +532,20 @@ def _signals(rig, simulator):
         zr = Z_r[i]
         v = X[n_q:, i]
         L, _, dL = _line(plant, ctx, s)
-        cols["body_z_mm"][i] = zb * 1e3
+        cols["body_z_m"][i] = zb
         cols["body_vz_mps"][i] = vb
-        cols["wheel_z_mm"][i] = zw * 1e3
-        cols["wheel_travel_mm"][i] = (zw - zb) * 1e3
+        cols["wheel_z_m"][i] = zw
+        cols["wheel_travel_m"][i] = zw - zb
         cols["spring_force_N"][i] = -(s.stiffness * (L - s.free_length) + s.damping * (dL @ v))
         cols["damper_force_N"][i] = -sum(d.damping * (_line(plant, ctx, d)[2] @ v)
                                          for d in dampers if d.stiffness == 0)
-        cols["road_z_mm"][i] = zr * 1e3
-        cols["constraint_drift_mm"][i] = _max_drift(rig, ctx) * 1e3
+        cols["road_z_m"][i] = zr
+        cols["constraint_drift_m"][i] = _max_drift(rig, ctx)
         cols["energy_J"][i] = rig_energy(rig, ctx, zr)
     cols["body_az_mps2"] = np.gradient(cols["body_vz_mps"], t) if t.size > 1 else 0 * t
     cols["tyre_force_N"] = np.asarray(F_t, float)
-    cols["in_contact"] = (cols["tyre_force_N"] > 0).astype(float)
-    order = ["body_z_mm", "body_vz_mps", "body_az_mps2", "wheel_z_mm", "wheel_travel_mm",
-             "spring_force_N", "damper_force_N", "tyre_force_N", "in_contact", "road_z_mm",
-             "constraint_drift_mm", "energy_J"]
-    out = {"time_s": t}
-    out.update({k: cols[k] for k in order})
-    del diagram
-    return out
+    cols["in_contact_1"] = (cols["tyre_force_N"] > 0).astype(float)
+    return t, cols, X
 
 
 # -- modal analysis of the loop-closed rig ------------------------------------

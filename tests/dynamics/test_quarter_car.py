@@ -32,9 +32,9 @@ def test_design_pose_is_static_equilibrium(name):
     # The prismatic joint takes no vertical load: the tyre carries all of it.
     assert rig.wheel_load_N == pytest.approx(_total_mass(rig.plant) * G, rel=1e-9)
     c = RunQuarterCar(rig, 1.0).columns
-    assert np.max(np.abs(c["body_z_mm"])) < 0.02
-    assert np.max(np.abs(c["wheel_travel_mm"])) < 0.02
-    assert np.max(c["constraint_drift_mm"]) < 0.01
+    assert np.max(np.abs(c["body_z_m"])) < 2e-5
+    assert np.max(np.abs(c["wheel_travel_m"])) < 2e-5
+    assert np.max(c["constraint_drift_m"]) < 1e-5
     # The spring's preload is what the statics asked for.
     assert np.mean(c["spring_force_N"]) == pytest.approx(-rig.spring_tension_N, rel=1e-5)
 
@@ -48,7 +48,7 @@ def test_sag_under_load_matches_wheel_rate(name):
     rig = MakeQuarterCarDiagram(name, payload_kg=payload, damper_scale=2.0)
     modes = QuarterCarModalAnalysis(base)
     c = RunQuarterCar(rig, 4.0).columns
-    sag = -np.mean(c["body_z_mm"][-200:]) * 1e-3
+    sag = -np.mean(c["body_z_m"][-200:])
     expected = payload * G * (1 / modes.wheel_rate_N_per_m + 1 / rig.tyre.k)
     assert sag == pytest.approx(expected, rel=0.01)
     # The geometric term matters at this tolerance for the five-link.
@@ -60,10 +60,9 @@ def test_sag_under_load_matches_wheel_rate(name):
 
 
 def test_free_decay_frequencies_match_modal_analysis(free_decay):
-    rig, result = free_decay
-    c = result.columns
-    t = c["time_s"]
-    zb, zw = c["body_z_mm"] * 1e-3, c["wheel_z_mm"] * 1e-3
+    rig, log = free_decay
+    c, t = log.columns, log.t_s
+    zb, zw = c["body_z_m"], c["wheel_z_m"]
     x = np.vstack([zb, zw, np.gradient(zb, t), np.gradient(zw, t)])
     fitted = fit_free_decay_hz(t, x)
     modal = QuarterCarModalAnalysis(rig).frequencies_hz
@@ -72,8 +71,8 @@ def test_free_decay_frequencies_match_modal_analysis(free_decay):
 
 
 def test_constraint_drift_logged_and_small(free_decay):
-    _, result = free_decay
-    assert np.max(result.columns["constraint_drift_mm"]) < 0.01
+    _, log = free_decay
+    assert np.max(log.columns["constraint_drift_m"]) < 1e-5
 
 
 def test_energy_conserved_without_dampers():
@@ -107,7 +106,7 @@ def test_lift_off_and_no_tension():
     rig = MakeQuarterCarDiagram("five_link")
     c = RunQuarterCar(rig, 1.0, dz0=0.040).columns
     assert np.min(c["tyre_force_N"]) >= 0.0
-    assert c["in_contact"][0] == 0.0 and c["in_contact"][-1] == 1.0
+    assert c["in_contact_1"][0] == 0.0 and c["in_contact_1"][-1] == 1.0
     assert np.max(c["tyre_force_N"]) > rig.wheel_load_N
 
 
@@ -123,7 +122,7 @@ def test_chassis_fixed_keeps_body_still():
     rig = MakeQuarterCarDiagram("macpherson_405", chassis_fixed=True)
     assert not rig.plant.HasJointNamed("chassis_bounce")
     c = RunQuarterCar(rig, 0.2, dz0=0.0).columns
-    assert np.all(c["body_z_mm"] == 0.0)
+    assert np.all(c["body_z_m"] == 0.0)
 
 
 def test_dt_too_large_names_the_element():
@@ -158,3 +157,22 @@ def test_user_rig_file_loads_user_suspension(tmp_path):
                                  sdf_path=shipped_sdf_path("macpherson_405"))
     shipped = MakeQuarterCarDiagram("macpherson_405")
     assert user.spring_tension_N == pytest.approx(shipped.spring_tension_N, rel=1e-12)
+
+
+def test_drift_over_limit_is_divergence():
+    from drake_susp.core.errors import SimulationDivergedError
+    rig = MakeQuarterCarDiagram("five_link")
+    with pytest.raises(SimulationDivergedError, match="constraint_drift"):
+        RunQuarterCar(rig, 0.2, drift_limit_m=1e-9)
+
+
+def test_sine_road_is_played_under_the_wheel():
+    """Lamat/issue sine: 40 mm, 5 m wavelength, from 2 m, at 10 m/s."""
+    rig = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
+                                speed_mps=10.0, duration_s=0.6)
+    run = RunQuarterCar(rig, 0.6)
+    t, z = run.t_s, run.columns["road_z_m"]
+    x = 10.0 * t - 2.0
+    expected = np.where(x >= 0, 0.04 * np.sin(2 * np.pi * x / 5.0), 0.0)
+    np.testing.assert_allclose(z, expected, atol=1e-9)
+    assert run.log.metadata["road"]["kind"] == "sine"
