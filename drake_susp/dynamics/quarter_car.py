@@ -87,6 +87,9 @@ def _rig_sdf_text(sdf_path, corner_mass, chassis_fixed, free_lengths, damper_sca
 def _parse(builder, text, time_step):
     plant = builder.AddSystem(MultibodyPlant(time_step))
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
+    # Output ports from the current state (the tyre reads the body poses);
+    # the sampled-port bookkeeping costs ~30 % of a step here.
+    plant.SetUseSampledOutputPorts(False)
     Parser(plant).AddModelsFromString(text, "sdf")
     plant.Finalize()
     return plant
