@@ -46,7 +46,7 @@ from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
            "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis", "fit_free_decay_hz",
-           "rig_energy", "lifted_positions", "check_time_step", "BOUNCE_JOINT"]
+           "rig_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
 _NS = f"{{{DRAKE_XMLNS}}}"
@@ -352,6 +352,20 @@ def lifted_positions(plant, q, dz):
     return q
 
 
+def motion_basis(rig, plant_context):
+    """Generalized velocities of the loop-closed rig's free motions at
+    ``plant_context``: columns per unit body z velocity and unit wheel-centre
+    z velocity (only the latter for a chassis-fixed rig), from the null
+    space of the ball constraints.  (n_v, 2) or (n_v, 1)."""
+    plant = rig.plant
+    N = null_space(_constraint_jacobian(plant, plant_context, rig.balls), rcond=1e-9)
+    J_w = _point_jacobian(plant, plant_context, rig.tyre.body, rig.tyre.p_BW)[2]
+    if rig.chassis_fixed:
+        return N[:, :1] / (J_w @ N[:, 0])
+    J_b = _point_jacobian(plant, plant_context, GROUND, np.zeros(3))[2]
+    return N @ np.linalg.inv(np.vstack([J_b @ N, J_w @ N]))
+
+
 def rig_energy(rig, plant_context, road_z=0.0):
     """Kinetic + gravity + spring + top-mount + tyre potential energy [J] of
     the rig at ``plant_context`` over a road at height ``road_z`` [m from
@@ -443,9 +457,11 @@ class QuarterCarRun:
         return self.log.t_s
 
 
-def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3):
+def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, wheel_vz0=0.0):
     """Simulate ``rig`` for ``duration`` [s] from the design pose lifted by
-    ``dz0`` [m]; exported road ports (``road=None``) are held flat.  Raises
+    ``dz0`` [m], the wheel centre moving up at ``wheel_vz0`` [m/s] (the
+    body at rest; a consistent velocity of the closed linkage); exported
+    road ports (``road=None``) are held flat.  Raises
     SimulationDivergedError on a non-finite state or a constraint drift over
     ``drift_limit_m`` (checked every 50 ms).  Returns a
     :class:`~drake_susp.dynamics.log.SimulationLog` with :data:`LOG_COLUMNS`
@@ -464,6 +480,9 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3):
     context = simulator.get_mutable_context()
     plant_ctx = plant.GetMyMutableContextFromRoot(context)
     plant.SetPositions(plant_ctx, lifted_positions(plant, rig.q0, dz0))
+    if wheel_vz0:
+        B = motion_basis(rig, plant_ctx)
+        plant.SetVelocities(plant_ctx, B[:, -1] * wheel_vz0)
     if rig.road_input:
         diagram.GetInputPort("road_z").FixValue(context, [0.0])
         diagram.GetInputPort("road_zdot").FixValue(context, [0.0])
@@ -596,10 +615,7 @@ def QuarterCarModalAnalysis(rig):
     plant = rig.plant
     ctx = plant.CreateDefaultContext()
     plant.SetPositions(ctx, rig.q0)
-    N = null_space(_constraint_jacobian(plant, ctx, rig.balls), rcond=1e-9)
-    J_b = _point_jacobian(plant, ctx, GROUND, np.zeros(3))[2]
-    J_w = _point_jacobian(plant, ctx, rig.tyre.body, rig.tyre.p_BW)[2]
-    B = N @ np.linalg.inv(np.vstack([J_b @ N, J_w @ N]))
+    B = motion_basis(rig, ctx)
     M = B.T @ plant.CalcMassMatrix(ctx) @ B
     s = rig.spring()
     MR, dMR = spring_motion_ratio(rig.spec, s.name)

@@ -3,7 +3,7 @@
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["plot_quarter_car_log"]
+__all__ = ["plot_quarter_car_log", "plot_lamat_road", "plot_fallah"]
 
 _PANELS = (
     ("displacement [mm]", (("body_z_m", "body", 1e3), ("wheel_z_m", "wheel centre", 1e3),
@@ -36,5 +36,60 @@ def plot_quarter_car_log(log, title=""):
         ax.set_xlabel("time [s]")
     if title:
         fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def plot_lamat_road(cases, road, title=None):
+    """Shock (damper) force, body bounce and wheel travel against time on
+    one ``road``, one curve per model in ``cases`` (LamatCase list)."""
+    fig = Figure(figsize=(9, 8))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(3, 1, sharex=True)
+    for case in (c for c in cases if c.road == road):
+        t, c = case.run.t_s, case.run.columns
+        axes[0].plot(t, c["damper_force_N"], lw=1.0, label=case.model)
+        axes[1].plot(t, c["body_z_m"] * 1e3, lw=1.0, label=case.model)
+        axes[2].plot(t, c["wheel_travel_m"] * 1e3, lw=1.0, label=case.model)
+    for ax, label in zip(axes, ("shock force [N] (compression +)", "body bounce [mm]",
+                                "wheel travel [mm] (bump +)")):
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title or f"Lamat quarter car, {road} road")
+    fig.tight_layout()
+    return fig
+
+
+def plot_fallah(result, title=None):
+    """Fallah's MacPherson under z_r = A sin(omega t): forces, resisting
+    torque, angles and track change against time."""
+    fig = Figure(figsize=(11, 8))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(2, 2, sharex=True).ravel()
+    c = result.columns
+    t = c["t_s"]
+    for name, label in (("spring_force_N", "spring"), ("damper_force_N", "damper"),
+                        ("road_force_N", "road")):
+        axes[0].plot(t, c[name], lw=1.0, label=label)
+    axes[0].set_ylabel("force [N]")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(t, c["resisting_torque_Nm"] * 1e3, lw=1.0)
+    axes[1].set_ylabel("resisting torque at C0 [N·mm]")
+    for name in ("camber_deg", "toe_deg", "caster_deg", "kpi_deg"):
+        axes[2].plot(t, c[name], lw=1.0, label=name[:-4])
+    axes[2].set_ylabel("angle [deg]")
+    axes[2].legend(fontsize=8)
+    axes[3].plot(t, c["track_change_m"] * 1e3, lw=1.0, label="track change (A1)")
+    axes[3].plot(t, c["road_z_m"] * 1e3, lw=1.0, label="z_r")
+    axes[3].set_ylabel("[mm]")
+    axes[3].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    for ax in axes[2:]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(title or f"Fallah MacPherson, z_r = {result.amplitude_m * 1e3:g} mm "
+                 f"sin({result.omega_rad_s:g} t), chassis fixed")
     fig.tight_layout()
     return fig
