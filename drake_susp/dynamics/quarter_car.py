@@ -140,13 +140,18 @@ class _Tyre:
     z0: float
 
 
-def _contact_point(X_WB, tyre, radius):
-    """Lowest point of the wheel disc of ``radius`` [m] (world), from the
-    shared thin-disc geometry."""
+def _wheel_geometry(X_WB, tyre):
+    """Wheel centre [m] and unit spin axis (world) of ``tyre`` at body pose X_WB."""
     R = X_WB.rotation().matrix()
     a = R @ tyre.a_B
-    return thin_disc_contact(X_WB.translation() + R @ tyre.p_BW, a / np.linalg.norm(a), 0.0,
-                             radius).p_WP
+    return X_WB.translation() + R @ tyre.p_BW, a / np.linalg.norm(a)
+
+
+def _contact_point(X_WB, tyre, radius):
+    """Point of the wheel disc ``radius`` [m] below the centre in the wheel
+    plane (world), from the shared thin-disc geometry."""
+    W, a = _wheel_geometry(X_WB, tyre)
+    return W + radius * thin_disc_contact(W, a, 0.0, radius).down_W
 
 
 def AddTyre(builder, plant, tyre):
@@ -392,10 +397,11 @@ def rig_energy(rig, plant_context, road_z=0.0):
 
 
 def _tyre_deflection(rig, plant_context, road_z):
+    """Radial deflection [m] of the shared thin-disc tyre (0 when lifted off)."""
     body = rig.plant.GetBodyByName(rig.tyre.body)
-    X_WB = rig.plant.EvalBodyPoseInWorld(plant_context, body)
-    C = _contact_point(X_WB, rig.tyre, rig.tyre.r0)
-    return max(0.0, rig.tyre.z0 + road_z - C[2])
+    W, a = _wheel_geometry(rig.plant.EvalBodyPoseInWorld(plant_context, body), rig.tyre)
+    return max(0.0, float(thin_disc_contact(W, a, rig.tyre.z0 + road_z,
+                                            rig.tyre.r0).deflection_m))
 
 
 def check_time_step(rig):
