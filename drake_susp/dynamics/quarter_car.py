@@ -46,7 +46,7 @@ from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
            "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis", "fit_free_decay_hz",
-           "rig_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
+           "rig_energy", "mechanical_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
 _NS = f"{{{DRAKE_XMLNS}}}"
@@ -54,22 +54,40 @@ _G = 9.81
 
 
 # -- SDF edits ---------------------------------------------------------------
-def _rig_sdf_text(sdf_path, corner_mass, chassis_fixed, free_lengths, damper_scale):
-    """The linkage SDF with the rig's edits (module docstring)."""
+def _rig_sdf_text(sdf_path, corner_mass, chassis_fixed, free_lengths, damper_scale,
+                  joint_type="prismatic", joint_point=None, com=None, inertia=None):
+    """The linkage SDF with the rig's edits (module docstring).  ``joint_type``:
+    what replaces the ground's weld to the world (``prismatic`` along z,
+    named BOUNCE_JOINT, or ``ball`` at ``joint_point`` [m, ground frame]);
+    ``com`` [m] and ``inertia`` (3x3 about the COM [kg*m^2]) of the ground
+    link, if given."""
     ET.register_namespace("drake", DRAKE_XMLNS)
     tree = ET.parse(sdf_path)
     model = tree.getroot().find("model")
     for link in model.findall("link"):
         if link.get("name") == GROUND:
             link.find("inertial/mass").text = repr(float(corner_mass))
+            if com is not None:
+                link.find("inertial/pose").text = " ".join(map(repr, map(float, com))) + \
+                    " 0 0 0"
+            if inertia is not None:
+                I = np.asarray(inertia, float)
+                for key, (i, j) in {"ixx": (0, 0), "iyy": (1, 1), "izz": (2, 2), "ixy": (0, 1),
+                                    "ixz": (0, 2), "iyz": (1, 2)}.items():
+                    link.find(f"inertial/inertia/{key}").text = repr(float(I[i, j]))
     for joint in model.findall("joint"):
         child = joint.findtext("child")
         if child == GROUND and joint.findtext("parent") == "world" and not chassis_fixed:
-            joint.set("name", BOUNCE_JOINT)
-            joint.set("type", "prismatic")
-            axis = ET.SubElement(joint, "axis")
-            ET.SubElement(axis, "xyz").text = "0 0 1"
-            ET.SubElement(ET.SubElement(axis, "limit"), "effort").text = "0"
+            joint.set("name", BOUNCE_JOINT if joint_type == "prismatic"
+                      else f"{GROUND}_{joint_type}")
+            joint.set("type", joint_type)
+            if joint_type == "prismatic":
+                axis = ET.SubElement(joint, "axis")
+                ET.SubElement(axis, "xyz").text = "0 0 1"
+                ET.SubElement(ET.SubElement(axis, "limit"), "effort").text = "0"
+            else:
+                joint.find("pose").text = " ".join(map(repr, map(float, joint_point))) + \
+                    " 0 0 0 1.0"
         elif joint.get("name") == "steering_rack_slider":
             joint.set("type", "fixed")
             for axis in joint.findall("axis"):
@@ -374,18 +392,26 @@ def motion_basis(rig, plant_context):
 def rig_energy(rig, plant_context, road_z=0.0):
     """Kinetic + gravity + spring + top-mount + tyre potential energy [J] of
     the rig at ``plant_context`` over a road at height ``road_z`` [m from
-    design].  (Drake's CalcPotentialEnergy does not cover the rpy bushing.)"""
+    design]."""
+    E = mechanical_energy(rig.plant, plant_context, rig.springs)
+    return E + 0.5 * rig.tyre.k * _tyre_deflection(rig, plant_context, road_z) ** 2
+
+
+def mechanical_energy(plant, plant_context, springs):
+    """Kinetic + gravity + spring-damper (``springs``: SpringDamperDef list)
+    + rpy-bushing potential energy [J] at ``plant_context``.  (Drake's
+    CalcPotentialEnergy does not cover the rpy bushing.)"""
     from pydrake.math import RollPitchYaw
     from pydrake.multibody.tree import BodyIndex, ForceElementIndex, LinearBushingRollPitchYaw
 
-    plant, ctx = rig.plant, plant_context
+    ctx = plant_context
     E = plant.CalcKineticEnergy(ctx)
     g = -plant.gravity_field().gravity_vector()[2]
     for i in range(1, plant.num_bodies()):
         body = plant.get_body(BodyIndex(i))
         E += body.default_mass() * g * (
             plant.EvalBodyPoseInWorld(ctx, body) @ body.default_com())[2]
-    for s in rig.springs:
+    for s in springs:
         L, _, _ = _line(plant, ctx, s)
         E += 0.5 * s.stiffness * (L - s.free_length) ** 2
     for i in range(plant.num_force_elements()):
@@ -393,7 +419,7 @@ def rig_energy(rig, plant_context, road_z=0.0):
         if isinstance(f, LinearBushingRollPitchYaw):
             rpy = RollPitchYaw(f.frameC().CalcPose(ctx, f.frameA()).rotation()).vector()
             E += 0.5 * np.dot(f.torque_stiffness_constants(), rpy ** 2)
-    return E + 0.5 * rig.tyre.k * _tyre_deflection(rig, ctx, road_z) ** 2
+    return E
 
 
 def _tyre_deflection(rig, plant_context, road_z):

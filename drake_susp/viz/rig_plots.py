@@ -3,7 +3,7 @@
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["plot_quarter_car_log", "plot_lamat_road", "plot_fallah"]
+__all__ = ["plot_quarter_car_log", "plot_lamat_road", "plot_fallah", "plot_rear_axle_sweep"]
 
 _PANELS = (
     ("displacement [mm]", (("body_z_m", "body", 1e3), ("wheel_z_m", "wheel centre", 1e3),
@@ -91,5 +91,25 @@ def plot_fallah(result, title=None):
         ax.set_xlabel("time [s]")
     fig.suptitle(title or f"Fallah MacPherson, z_r = {result.amplitude_m * 1e3:g} mm "
                  f"sin({result.omega_rad_s:g} t), chassis fixed")
+    fig.tight_layout()
+    return fig
+
+
+def plot_rear_axle_sweep(sweep, title=None):
+    """Alexandru's Figure 4: the body's vertical acceleration at the CG and
+    at the seat point against time, one curve per spring stiffness."""
+    fig = Figure(figsize=(10, 7))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(2, 1, sharex=True)
+    for k, run, _ in sweep:
+        for ax, point in zip(axes, ("body", "seat")):
+            ax.plot(run.t_s, run.columns[f"{point}_az_mps2"], lw=1.0, label=f"k = {k / 1e3:g} N/mm")
+    axes[0].set_ylabel("CG vertical acceleration [m/s²]")
+    axes[1].set_ylabel("seat vertical acceleration [m/s²]")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(title or "Rear axle 2S1C, 80 mm bump under the left wheel")
     fig.tight_layout()
     return fig

@@ -1,0 +1,85 @@
+"""Alexandru's rear-axle ride model: statics, DOF, symmetry, energy, bump study."""
+
+import numpy as np
+import pytest
+from pydrake.multibody.tree import BodyIndex
+
+from drake_susp.dynamics.rear_axle import (CountDegreesOfFreedom, MakeRearAxleDiagram,
+                                           RunRearAxle, RunSpringSweep, rear_axle_energy)
+from drake_susp.dynamics.quarter_car import motion_basis
+
+G = 9.81
+
+
+@pytest.fixture(scope="module")
+def model():
+    return MakeRearAxleDiagram()
+
+
+def test_static_equilibrium_at_design(model):
+    plant = model.plant
+    ctx = plant.CreateDefaultContext()
+    weight = sum(plant.get_body(BodyIndex(i)).default_mass() for i in
+                 range(1, plant.num_bodies())) * G
+    assert model.statics_residual_N < 1e-6 * weight
+    # Pitch moment about C0 of gravity and the tyre loads (the joint's
+    # reaction has none): an independent closed form of the rear load.
+    x0 = model.data.spherical_joint[0]
+    m_gx = sum(b.default_mass() * G * ((plant.EvalBodyPoseInWorld(ctx, b) @ b.default_com())[0]
+                                       - x0)
+               for b in (plant.get_body(BodyIndex(i)) for i in range(1, plant.num_bodies())))
+    x_c = np.array([(plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName("axle"))
+                     @ np.asarray(w.p_BWo_B))[0] for w in model.wheels])
+    assert np.sum(model.tyre_loads_N * (x_c - x0)) == pytest.approx(m_gx, rel=1e-9)
+    assert model.tyre_loads_N[0] == pytest.approx(model.tyre_loads_N[1], rel=1e-9)
+    c = RunRearAxle(model, 0.5).columns
+    assert np.max(np.abs(c["body_z_m"])) < 1e-6 and np.max(np.abs(c["axle_z_m"])) < 1e-6
+
+
+def test_dof_from_constraint_rank(model):
+    # body 3 + axle 2; the seed's 7 adds the two bars' spins, which the
+    # universal joints remove; the prescribed posts add none.
+    n_v, rank, dof = CountDegreesOfFreedom(model)
+    assert (n_v, rank, dof) == (14, 9, 5)
+
+
+def test_same_bump_under_both_wheels_gives_no_roll():
+    m = MakeRearAxleDiagram(road="bump:height_mm=80:length_m=0.5", duration_s=1.2)
+    c = RunRearAxle(m, 1.2).columns
+    assert np.max(np.abs(c["body_z_m"])) > 1e-3          # the bump moved the body
+    assert np.max(np.abs(c["body_roll_rad"])) < 1e-9
+    assert np.max(np.abs(c["axle_roll_rad"])) < 1e-9
+
+
+def test_energy_without_dampers_posts_held(model):
+    m = MakeRearAxleDiagram(damper_scale=0.0, tyre_damping_scale=0.0, time_step=5e-4)
+    ctx = m.plant.CreateDefaultContext()
+    m.plant.SetPositions(ctx, m.q0)
+    B = np.linalg.qr(np.random.default_rng(0).standard_normal((5, 5)))[0]
+    from scipy.linalg import null_space
+    from drake_susp.dynamics.quarter_car import _constraint_jacobian
+    N = null_space(_constraint_jacobian(m.plant, ctx, m.balls))
+    v0 = 0.05 * (N @ B[:, 0]) / np.max(np.abs(N @ B[:, 0]))
+    run = RunRearAxle(m, 5.0, v0=v0)
+    E_eq = rear_axle_energy(m, ctx)
+    E = np.array([rear_axle_energy(m, _ctx_at(m, x)) for x in run.states.T[::10]]) - E_eq
+    n = 100
+    assert E[0] > 0
+    assert abs(np.mean(E[-n:]) - np.mean(E[:n])) / np.mean(E[:n]) < 0.005
+    assert np.max(run.columns["constraint_drift_m"]) < 1e-5
+
+
+def _ctx_at(m, x):
+    ctx = m.plant.CreateDefaultContext()
+    m.plant.SetPositionsAndVelocities(ctx, x)
+    return ctx
+
+
+def test_bump_study_trend():
+    """The seed's experiment: stiffer springs, harsher body acceleration."""
+    sweep = RunSpringSweep((20e3, 50e3), duration_s=1.2)
+    (k1, _, m1), (k2, _, m2) = sweep
+    assert m2["body_aw_mps2"] > m1["body_aw_mps2"]
+    assert m2["body_vdv_mps175"] > m1["body_vdv_mps175"]
+    assert m1["max_constraint_drift_m"] < 1e-5
+    assert m1["roll_peak_rad"] > 0.005                  # one-sided bump rolls the body
