@@ -45,7 +45,8 @@ from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
-           "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis", "fit_free_decay_hz",
+           "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis",
+           "DiscreteLinearizationFrequencies", "LinearizeQuarterCar", "fit_free_decay_hz",
            "rig_energy", "mechanical_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
@@ -668,3 +669,45 @@ def fit_free_decay_hz(t, x, n_modes=2):
     s = np.log(np.linalg.eigvals(A).astype(complex)) / dt
     s = s[np.imag(s) > 0]
     return np.sort(np.abs(s))[:n_modes] / (2 * np.pi)
+
+
+def DiscreteLinearizationFrequencies(diagram, root_context, time_step, min_modulus=0.5):
+    """Natural frequencies [Hz] from Drake's linearisation of a discrete
+    Diagram at ``root_context`` (an equilibrium; inputs fixed): ``Linearize``
+    (AutoDiff through the SAP step; the plant's output ports unsampled)
+    gives x[k+1] = A x[k]; each oscillatory eigenvalue lambda with |lambda|
+    > ``min_modulus`` (the constraint-regularisation modes decay within a
+    step and are dropped) gives |ln(lambda)| / (2 pi dt).  Sorted."""
+    from pydrake.systems.framework import InputPortSelection, OutputPortSelection
+    from pydrake.systems.primitives import Linearize
+
+    lin = Linearize(diagram, root_context, InputPortSelection.kNoInput,
+                    OutputPortSelection.kNoOutput, equilibrium_check_tolerance=1e-6)
+    lam = np.linalg.eigvals(lin.A()).astype(complex)
+    s = np.log(lam) / time_step
+    keep = (np.imag(s) > 0) & (np.abs(lam) > min_modulus)
+    return np.sort(np.abs(s[keep])) / (2 * np.pi)
+
+
+def LinearizeQuarterCar(rig, settle_s=4.0):
+    """Frequencies [Hz] of ``rig`` (road inputs exported) from Drake's
+    linearisation about its discrete static equilibrium: a copy of the rig
+    with 3x dampers settles for ``settle_s`` from design, its state is
+    loaded into ``rig``.  Returns (frequencies, equilibrium state)."""
+    from pydrake.systems.analysis import Simulator
+
+    damped = MakeQuarterCarDiagram(rig.spec.name, rig=rig.rig, time_step=rig.time_step,
+                                   damper_scale=3.0,
+                                   chassis_fixed=rig.chassis_fixed)
+    sim = Simulator(damped.diagram)
+    ctx = sim.get_mutable_context()
+    for d, c in ((damped, ctx),):
+        d.diagram.GetInputPort("road_z").FixValue(c, [0.0])
+        d.diagram.GetInputPort("road_zdot").FixValue(c, [0.0])
+    sim.AdvanceTo(settle_s)
+    x_eq = damped.plant.GetPositionsAndVelocities(damped.plant.GetMyContextFromRoot(ctx))
+    root = rig.diagram.CreateDefaultContext()
+    rig.diagram.GetInputPort("road_z").FixValue(root, [0.0])
+    rig.diagram.GetInputPort("road_zdot").FixValue(root, [0.0])
+    rig.plant.SetPositionsAndVelocities(rig.plant.GetMyMutableContextFromRoot(root), x_eq)
+    return DiscreteLinearizationFrequencies(rig.diagram, root, rig.time_step), x_eq

@@ -8,7 +8,7 @@ constraints on a discrete SAP plant), with the quarter-car rig's XML edits:
 the ``ground`` link becomes the car body (mass, COM, inertia of the data
 file) and its weld to the world a ball joint at C0.  Springs, dampers and
 the body's yaw restraint are added to the plant from the vehicle data file
-(``drake_susp/data/rigs/axle_2s1c_vehicle.yaml``); the spring free lengths
+(``drake_susp/data/rear_axle/axle_2s1c_vehicle.yaml``); the spring free lengths
 make the design pose the static equilibrium (constrained statics on the
 null space of the ball constraints, as in the quarter car).
 
@@ -52,7 +52,7 @@ from drake_susp.suspension.topology import GROUND, SpringDamperDef
 __all__ = ["RearAxleData", "load_rear_axle_data", "RearAxleModel", "MakeRearAxleDiagram",
            "RunRearAxle", "RearAxleRun", "CountDegreesOfFreedom", "REAR_AXLE_COLUMNS", "BODY",
            "ALEXANDRU_BUMP", "RunSpringSweep", "spring_sweep_markdown",
-           "rear_axle_energy"]
+           "rear_axle_energy", "LinearizeRearAxle"]
 
 BODY = GROUND          # the SDF's ground link is the car body here
 _DEFAULT = "axle_2s1c_vehicle"
@@ -91,7 +91,7 @@ def load_rear_axle_data(name=_DEFAULT):
     """Load a vehicle data file (shipped name or YAML path)."""
     path = Path(str(name))
     if path.suffix not in (".yaml", ".yml"):
-        path = Path(str(resources.files("drake_susp") / "data" / "rigs" / f"{name}.yaml"))
+        path = Path(str(resources.files("drake_susp") / "data" / "rear_axle" / f"{name}.yaml"))
     if not path.is_file():
         raise SuspensionDataError(name, "file", "no such rear-axle vehicle file")
     raw = yaml.safe_load(path.read_text())
@@ -189,7 +189,7 @@ def _wheel_defs(spec):
 
 def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_mps=20 / 3.6,
                         duration_s=None, time_step=1e-3, damper_scale=1.0, tyre_damping_scale=1.0,
-                        body_welded=False, log_period=1e-3):
+                        body_welded=False, log_period=1e-3, with_stops=True):
     """Build the rear-axle ride Diagram.
 
     ``data``: vehicle data file (name or path); ``spring_stiffness`` [N/m]
@@ -197,7 +197,9 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
     tracks at ``speed_mps`` over ``duration_s`` (None: flat, exported
     ``road_z``/``road_zdot`` 2-vector inputs); ``damper_scale`` multiplies
     the dampers and ``tyre_damping_scale`` the tyres' damping;
-    ``body_welded`` keeps the body welded to the world.  Returns a
+    ``body_welded`` keeps the body welded to the world; ``with_stops=False``
+    leaves the bump stops out (they are double-only; without them the
+    Diagram converts to AutoDiff for Drake's linearisation).  Returns a
     :class:`RearAxleModel`."""
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0, got {time_step}")
@@ -286,12 +288,18 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
                         int(body_B.index()), tuple(s.p_BQ),
                         float(np.linalg.norm(d.springs[k][1] - d.springs[k][2])))
              for k, s in enumerate(springs)]
-    stop_sys = builder.AddSystem(StopForceSystem(stops))
-    builder.Connect(plant.get_body_poses_output_port(), stop_sys.GetInputPort("body_poses"))
-    mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(2))
-    builder.Connect(tyre.GetOutputPort("spatial_forces"), mux.get_input_port(0))
-    builder.Connect(stop_sys.GetOutputPort("spatial_forces"), mux.get_input_port(1))
-    builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+    stop_sys = None
+    if with_stops:
+        stop_sys = builder.AddSystem(StopForceSystem(stops))
+        builder.Connect(plant.get_body_poses_output_port(), stop_sys.GetInputPort("body_poses"))
+        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(2))
+        builder.Connect(tyre.GetOutputPort("spatial_forces"), mux.get_input_port(0))
+        builder.Connect(stop_sys.GetOutputPort("spatial_forces"), mux.get_input_port(1))
+        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+    else:
+        stops = []
+        builder.Connect(tyre.GetOutputPort("spatial_forces"),
+                        plant.get_applied_spatial_force_input_port())
     ground_z = np.array([C[2] for C in contacts])
     z0 = builder.AddSystem(ConstantVectorSource(ground_z))
     add = builder.AddSystem(Adder(2, 2))
@@ -312,8 +320,9 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
         builder.Connect(src.GetOutputPort("road_zdot"), tyre.GetInputPort("road_zdot"))
         loggers["road_z"] = src.GetOutputPort("road_z")
     ports = {"state": plant.get_state_output_port(),
-             "tyre_force": tyre.GetOutputPort("contact_force_N"),
-             "stop_force": stop_sys.GetOutputPort("stop_force_N")}
+             "tyre_force": tyre.GetOutputPort("contact_force_N")}
+    if stop_sys is not None:
+        ports["stop_force"] = stop_sys.GetOutputPort("stop_force_N")
     ports.update(loggers)
     for name, port in ports.items():
         sink = builder.AddSystem(VectorLogSink(port.size(), log_period))
@@ -365,9 +374,10 @@ class RearAxleRun:
         return self.log.t_s
 
 
-def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None):
+def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None, x0=None):
     """Simulate ``model`` for ``duration`` [s] from the design pose (at
-    rest, or with generalized velocities ``v0``).  Raises
+    rest, or with generalized velocities ``v0``; ``x0``: a full initial
+    state instead).  Raises
     SimulationDivergedError on NaN or a constraint drift over
     ``drift_limit_m``.  Returns a :class:`RearAxleRun`."""
     import time
@@ -384,6 +394,8 @@ def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None):
     plant.SetPositions(pctx, model.q0)
     if v0 is not None:
         plant.SetVelocities(pctx, v0)
+    if x0 is not None:
+        plant.SetPositionsAndVelocities(pctx, x0)
     if model.road is None:
         diagram.GetInputPort("road_z").FixValue(ctx, [0.0, 0.0])
         diagram.GetInputPort("road_zdot").FixValue(ctx, [0.0, 0.0])
@@ -405,7 +417,8 @@ def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None):
     log = model.loggers["state"].FindLog(ctx)
     t, X = log.sample_times(), log.data()
     F = model.loggers["tyre_force"].FindLog(ctx).data()
-    S = model.loggers["stop_force"].FindLog(ctx).data()
+    S = model.loggers["stop_force"].FindLog(ctx).data() if "stop_force" in model.loggers \
+        else np.zeros((2, t.size))
     Z = model.loggers["road_z"].FindLog(ctx).data() if "road_z" in model.loggers \
         else np.zeros((2, t.size))
     c = {k: np.zeros(t.size) for k in REAR_AXLE_COLUMNS}
@@ -473,6 +486,31 @@ def rear_axle_energy(model, plant_context, road_z=(0.0, 0.0)):
         e = max(0.0, s.design_length_m - np.linalg.norm(Q - P) - s.clearance_m)
         E += 0.5 * s.stiffness_N_per_m * e ** 2 + 0.25 * s.progressive_N_per_m3 * e ** 4
     return E
+
+
+def LinearizeRearAxle(model, settle_s=4.0):
+    """Frequencies [Hz] of ``model`` (flat road inputs, built with
+    ``with_stops=False``) from Drake's linearisation about its discrete static
+    equilibrium, reached by a copy with 3x dampers settling for
+    ``settle_s``.  Returns (frequencies, equilibrium state)."""
+    from pydrake.systems.analysis import Simulator
+
+    from drake_susp.dynamics.quarter_car import DiscreteLinearizationFrequencies
+
+    damped = MakeRearAxleDiagram(model.data, time_step=model.time_step, damper_scale=3.0,
+                                 with_stops=False)
+    sim = Simulator(damped.diagram)
+    ctx = sim.get_mutable_context()
+    for m, c in ((damped, ctx),):
+        m.diagram.GetInputPort("road_z").FixValue(c, [0.0, 0.0])
+        m.diagram.GetInputPort("road_zdot").FixValue(c, [0.0, 0.0])
+    sim.AdvanceTo(settle_s)
+    x_eq = damped.plant.GetPositionsAndVelocities(damped.plant.GetMyContextFromRoot(ctx))
+    root = model.diagram.CreateDefaultContext()
+    model.diagram.GetInputPort("road_z").FixValue(root, [0.0, 0.0])
+    model.diagram.GetInputPort("road_zdot").FixValue(root, [0.0, 0.0])
+    model.plant.SetPositionsAndVelocities(model.plant.GetMyMutableContextFromRoot(root), x_eq)
+    return DiscreteLinearizationFrequencies(model.diagram, root, model.time_step), x_eq
 
 
 #: Alexandru's bump: 80 mm under the left wheel; 0.5 m long by default.

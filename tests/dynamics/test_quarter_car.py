@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from drake_susp.core.errors import UsageError
-from drake_susp.dynamics.quarter_car import (MakeQuarterCarDiagram, QuarterCarModalAnalysis,
+from drake_susp.dynamics.quarter_car import (LinearizeQuarterCar, MakeQuarterCarDiagram,
+                                             QuarterCarModalAnalysis,
                                              RunQuarterCar, fit_free_decay_hz, rig_energy)
 from drake_susp.dynamics.rig_data import load_rig
 from drake_susp.suspension.sdf_export import shipped_sdf_path
@@ -67,6 +68,10 @@ def test_free_decay_frequencies_match_modal_analysis(free_decay):
     fitted = fit_free_decay_hz(t, x)
     modal = QuarterCarModalAnalysis(rig).frequencies_hz
     np.testing.assert_allclose(fitted, modal, rtol=0.02)
+    # Drake's own linearisation of the same discrete rig (the two physical
+    # modes are the oscillatory ones that survive a step).
+    linearized, _ = LinearizeQuarterCar(rig)
+    np.testing.assert_allclose(fitted, linearized, rtol=0.02)
     assert 0.8 < modal[0] < 2.0 and 8.0 < modal[1] < 30.0    # bounce, wheel hop
 
 

@@ -83,3 +83,29 @@ def test_bump_study_trend():
     assert m2["body_vdv_mps175"] > m1["body_vdv_mps175"]
     assert m1["max_constraint_drift_m"] < 1e-5
     assert m1["roll_peak_rad"] > 0.005                  # one-sided bump rolls the body
+
+
+def test_free_decay_matches_drake_linearisation():
+    """Dampers and stops off: the five frequencies fitted from a free decay
+    (body roll, pitch, yaw; axle heave, roll) equal those of Drake's
+    linearisation of the same discrete Diagram within 2 %."""
+    from scipy.linalg import null_space
+    from drake_susp.dynamics.quarter_car import _constraint_jacobian, fit_free_decay_hz
+    from drake_susp.dynamics.rear_axle import LinearizeRearAxle
+
+    m = MakeRearAxleDiagram(damper_scale=0.0, tyre_damping_scale=0.0, with_stops=False)
+    f_lin, x_eq = LinearizeRearAxle(m)
+    assert f_lin.size == 5
+    ctx = m.plant.CreateDefaultContext()
+    m.plant.SetPositionsAndVelocities(ctx, x_eq)
+    N = null_space(_constraint_jacobian(m.plant, ctx, m.balls))
+    v = N @ np.ones(N.shape[1])
+    x0 = x_eq.copy()
+    x0[m.plant.num_positions():] += 0.02 * v / np.max(np.abs(v))
+    run = RunRearAxle(m, 3.0, x0=x0)
+    c, t = run.columns, run.t_s
+    q = [c[k] for k in ("body_roll_rad", "body_pitch_rad", "body_yaw_rad", "axle_z_m",
+                        "axle_roll_rad")]
+    fitted = fit_free_decay_hz(t, np.vstack(q + [np.gradient(x, t) for x in q]), n_modes=5)
+    np.testing.assert_allclose(fitted, f_lin, rtol=0.02)
+    assert np.max(c["constraint_drift_m"]) < 1e-5
