@@ -4,7 +4,8 @@ cleanly).
 Quarter-car part: the five-link quarter car (SDF-loaded linkage, 15 ball
 constraints on a discrete SAP plant, shared thin-disc tyre, road from a
 TrajectorySource, 1 kHz loggers) at dt = 1 ms on the sine road of the
-issue (40 mm, 5 m, 10 m/s) for 5 s of simulated time.  The real-time factor
+issue (40 mm, 5 m, 10 m/s) for 5 s of simulated time.  Rear-axle part:
+Alexandru's model on the 80 mm bump at 20 km/h; target >= 2x real time.  The real-time factor
 is simulated time / wall time of ``Simulator.AdvanceTo`` (post-processing
 excluded), best of ``--repeats`` runs; the same plant without tyre, road and
 loggers is run in the same process as the baseline.  Targets: >= 5x real
@@ -53,7 +54,8 @@ def quarter_car_part(repeats=3, duration=5.0):
     _parse(builder, rig.sdf_text, 1e-3)
     base = _best_rtf(builder.Build(), duration, repeats)
     ok = rtf >= QUARTER_CAR_TARGET
-    print(f"quarter car five_link (dt 1 ms, {rig.plant.num_constraints()} ball constraints, "
+    print(f"quarter car five_link (dt 1 ms, {rig.plant.num_constraints()} ball constraints "
+          f"({3 * rig.plant.num_constraints()} rows), "
           f"{rig.plant.num_velocities()} velocities), {duration:g} s simulated, best of "
           f"{repeats}:")
     print(f"  rig (tyre, road, loggers): {rtf:6.2f}x real time   target >= "
@@ -64,7 +66,25 @@ def quarter_car_part(repeats=3, duration=5.0):
     return "quarter_car", ok
 
 
-PARTS = [quarter_car_part]
+REAR_AXLE_TARGET = 2.0
+
+
+def rear_axle_part(repeats=3, duration=3.0):
+    """Print the rear-axle ride model's real-time factor on Alexandru's
+    bump (dt = 1 ms); returns (name, passed)."""
+    from drake_susp.dynamics.rear_axle import ALEXANDRU_BUMP, MakeRearAxleDiagram
+
+    model = MakeRearAxleDiagram(road=ALEXANDRU_BUMP, duration_s=duration, time_step=1e-3)
+    rtf = _best_rtf(model.diagram, duration, repeats)
+    ok = rtf >= REAR_AXLE_TARGET
+    print(f"rear axle 2S1C ({model.plant.num_velocities()} velocities, dt 1 ms, 80 mm bump at "
+          f"20 km/h), {duration:g} s simulated, best of {repeats}:")
+    print(f"  {rtf:6.2f}x real time   target >= {REAR_AXLE_TARGET:g}x: "
+          f"{'PASS' if ok else 'FAIL'}")
+    return "rear_axle", ok
+
+
+PARTS = [quarter_car_part, rear_axle_part]
 
 
 def main(argv=None):

@@ -45,7 +45,7 @@ from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
-           "QuarterCarRun", "QuarterCarModes", "QuarterCarModalAnalysis",
+           "QuarterCarRun", "RigRun", "AdvanceRig", "QuarterCarModes", "QuarterCarModalAnalysis",
            "DiscreteLinearizationFrequencies", "LinearizeQuarterCar", "fit_free_decay_hz",
            "rig_energy", "mechanical_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
@@ -474,10 +474,9 @@ LOG_COLUMNS = ("body_z_m", "body_vz_mps", "body_az_mps2", "wheel_z_m", "wheel_tr
 
 
 @dataclass
-class QuarterCarRun:
-    """A quarter-car run: ``log`` (SimulationLog, :data:`LOG_COLUMNS`) and
-    ``states`` (plant positions and velocities, one column per log sample,
-    for animation)."""
+class RigRun:
+    """A rig run: ``log`` (SimulationLog) and ``states`` (plant positions
+    and velocities, one column per log sample, for animation)."""
     log: SimulationLog
     states: np.ndarray = field(repr=False)
 
@@ -488,6 +487,37 @@ class QuarterCarRun:
     @property
     def t_s(self):
         return self.log.t_s
+
+
+#: A quarter-car run (log columns :data:`LOG_COLUMNS`).
+QuarterCarRun = RigRun
+
+
+def AdvanceRig(simulator, rig, duration, drift_limit_m, progress=None, label=None):
+    """Advance ``simulator`` (of ``rig.diagram``) to ``duration`` [s] in
+    50 ms chunks; after each, the plant state must be finite and the
+    largest ball-constraint gap below ``drift_limit_m``, else
+    SimulationDivergedError naming ``label``.  Returns the wall time [s]."""
+    import time
+
+    plant = rig.plant
+    pctx = plant.GetMyContextFromRoot(simulator.get_context())
+    chunks = max(1, int(round(duration / 0.05)))
+    t_wall = time.perf_counter()
+    for k in range(1, chunks + 1):
+        simulator.AdvanceTo(duration * k / chunks)
+        t = simulator.get_context().get_time()
+        if not np.all(np.isfinite(plant.GetPositionsAndVelocities(pctx))):
+            raise SimulationDivergedError(f"{label}: field 'state': the simulation diverged "
+                                          f"at t = {t:.3f} s (NaN)")
+        drift = _max_drift(rig, pctx)
+        if drift > drift_limit_m:
+            raise SimulationDivergedError(
+                f"{label}: field 'constraint_drift': {drift * 1e3:.3g} mm at t = {t:.3f} s "
+                f"exceeds {drift_limit_m * 1e3:g} mm; reduce dt")
+        if progress is not None:
+            progress(k, chunks)
+    return time.perf_counter() - t_wall
 
 
 def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, wheel_vz0=0.0):
@@ -501,8 +531,6 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, whe
     sampled at the rig's log period; ``metadata['wall_time_s']`` is the
     simulation's wall time (post-processing excluded); returned in a
     :class:`QuarterCarRun` with the sampled plant states."""
-    import time
-
     from pydrake.systems.analysis import Simulator
 
     if not (np.isfinite(duration) and duration > 0):
@@ -520,22 +548,7 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, whe
         diagram.GetInputPort("road_z").FixValue(context, [0.0])
         diagram.GetInputPort("road_zdot").FixValue(context, [0.0])
     simulator.Initialize()
-    chunks = max(1, int(round(duration / 0.05)))
-    t_wall = time.perf_counter()
-    for k in range(1, chunks + 1):
-        simulator.AdvanceTo(duration * k / chunks)
-        x = plant.GetPositionsAndVelocities(plant_ctx)
-        if not np.all(np.isfinite(x)):
-            raise SimulationDivergedError(f"{rig.spec.name}: field 'state': the simulation "
-                                          f"diverged at t = {context.get_time():.3f} s (NaN)")
-        drift = _max_drift(rig, plant_ctx)
-        if drift > drift_limit_m:
-            raise SimulationDivergedError(
-                f"{rig.spec.name}: field 'constraint_drift': {drift * 1e3:.3g} mm at t = "
-                f"{context.get_time():.3f} s exceeds {drift_limit_m * 1e3:g} mm; reduce dt")
-        if progress is not None:
-            progress(k, chunks)
-    wall = time.perf_counter() - t_wall
+    wall = AdvanceRig(simulator, rig, duration, drift_limit_m, progress, rig.spec.name)
     t, columns, states = _signals(rig, simulator)
     meta = run_metadata(rig.spec.name, data_file=rig.spec.source_file,
                         parameters={"duration_s": duration, "dz0_m": dz0,
@@ -549,7 +562,7 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, whe
                         integrator={"name": "MultibodyPlant discrete SAP",
                                     "time_step_s": rig.time_step},
                         wall_time_s=wall)
-    return QuarterCarRun(SimulationLog(t, columns, meta), states)
+    return RigRun(SimulationLog(t, columns, meta), states)
 
 
 def _max_drift(rig, plant_ctx):

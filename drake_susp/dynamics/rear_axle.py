@@ -36,11 +36,11 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, ConstantVectorSource, VectorLogSink
 from scipy.linalg import null_space
 
-from drake_susp.core.errors import SimulationDivergedError, SuspensionDataError, UsageError
+from drake_susp.core.errors import SuspensionDataError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
-from drake_susp.dynamics.quarter_car import (_constraint_jacobian, _line, _max_drift,
-                                             _point_jacobian, _point_position, _rig_sdf_text,
-                                             mechanical_energy)
+from drake_susp.dynamics.quarter_car import (AdvanceRig, RigRun, _constraint_jacobian, _line,
+                                             _max_drift, _point_jacobian, _point_position,
+                                             _rig_sdf_text, mechanical_energy)
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
 from drake_susp.dynamics.stops import StopForceSystem, StopParams
 from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
@@ -359,19 +359,8 @@ REAR_AXLE_COLUMNS = ("body_z_m", "body_vz_mps", "body_az_mps2", "seat_vz_mps", "
                      "constraint_drift_m")
 
 
-@dataclass
-class RearAxleRun:
-    """``log`` (SimulationLog, :data:`REAR_AXLE_COLUMNS`) and ``states``."""
-    log: SimulationLog
-    states: np.ndarray = field(repr=False)
-
-    @property
-    def columns(self):
-        return self.log.columns
-
-    @property
-    def t_s(self):
-        return self.log.t_s
+#: A rear-axle run (log columns :data:`REAR_AXLE_COLUMNS`).
+RearAxleRun = RigRun
 
 
 def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None, x0=None):
@@ -380,8 +369,6 @@ def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None, x0=
     state instead).  Raises
     SimulationDivergedError on NaN or a constraint drift over
     ``drift_limit_m``.  Returns a :class:`RearAxleRun`."""
-    import time
-
     from pydrake.math import RollPitchYaw
     from pydrake.systems.analysis import Simulator
 
@@ -400,20 +387,7 @@ def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None, x0=
         diagram.GetInputPort("road_z").FixValue(ctx, [0.0, 0.0])
         diagram.GetInputPort("road_zdot").FixValue(ctx, [0.0, 0.0])
     sim.Initialize()
-    chunks = max(1, int(round(duration / 0.05)))
-    t0 = time.perf_counter()
-    for k in range(1, chunks + 1):
-        sim.AdvanceTo(duration * k / chunks)
-        x = plant.GetPositionsAndVelocities(pctx)
-        drift = _max_drift(model, pctx)
-        if not np.all(np.isfinite(x)) or drift > drift_limit_m:
-            raise SimulationDivergedError(
-                f"{model.data.source_file}: field 'state': the simulation diverged at t = "
-                f"{ctx.get_time():.3f} s (constraint drift {drift * 1e3:.3g} mm, limit "
-                f"{drift_limit_m * 1e3:g} mm)")
-        if progress is not None:
-            progress(k, chunks)
-    wall = time.perf_counter() - t0
+    wall = AdvanceRig(sim, model, duration, drift_limit_m, progress, model.data.source_file)
     log = model.loggers["state"].FindLog(ctx)
     t, X = log.sample_times(), log.data()
     F = model.loggers["tyre_force"].FindLog(ctx).data()
@@ -464,7 +438,7 @@ def RunRearAxle(model, duration, drift_limit_m=1e-3, progress=None, v0=None, x0=
                         road=model.road, dt_s=float(t[1] - t[0]) if t.size > 1 else None,
                         integrator={"name": "MultibodyPlant discrete SAP",
                                     "time_step_s": model.time_step}, wall_time_s=wall)
-    return RearAxleRun(SimulationLog(t, c, meta), X)
+    return RigRun(SimulationLog(t, c, meta), X)
 
 
 def rear_axle_energy(model, plant_context, road_z=(0.0, 0.0)):

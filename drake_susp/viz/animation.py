@@ -156,11 +156,22 @@ def WriteSweepAnimationHtml(body_points, body_poses, path, fps=30,
             for body, X in poses.items():
                 if np.isfinite(X[i]).all():
                     meshcat.SetTransform(f"{_ROOT}/{body}", _pose(X[i]), t)
-        meshcat.StopRecording()
-        meshcat.PublishRecording()
-        html = meshcat.StaticHtml()
+        html = FinishRecordingHtml(meshcat)
     finally:
         del meshcat
+    return WriteStaticHtml(html, path, title)
+
+
+def FinishRecordingHtml(meshcat):
+    """Stop and publish ``meshcat``'s recording; return its standalone HTML."""
+    meshcat.StopRecording()
+    meshcat.PublishRecording()
+    return meshcat.StaticHtml()
+
+
+def WriteStaticHtml(html, path, title=None):
+    """Write Meshcat's standalone ``html`` to ``path`` atomically, with
+    ``title`` as the page title; returns ``path`` as a Path."""
     if title:
         html = html.replace("<title>Drake MeshCat</title>",
                             f"<title>{html_lib.escape(str(title))}</title>", 1)

@@ -8,13 +8,11 @@ and a strip of road under the tyre that scrolls with the logged road
 height.  World frame W (ISO 8855, z up, metres), as Meshcat.
 """
 
-import html as html_lib
-
 import numpy as np
 from pydrake.geometry import Box, Capsule, Cylinder, Meshcat, Rgba, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
 
-from drake_susp.core.io import atomic_output
+from drake_susp.viz.animation import FinishRecordingHtml, WriteStaticHtml
 from drake_susp.suspension.topology import GROUND, MakeTopology
 
 __all__ = ["WriteQuarterCarAnimationHtml"]
@@ -125,14 +123,7 @@ def WriteQuarterCarAnimationHtml(rig, run, path, fps=30, title=None):
                     f"{_ROOT}/road/{k}",
                     RigidTransform([x_contact[0] + dx, x_contact[1], rig.tyre.z0 + z - 0.01]),
                     tau)
-        meshcat.StopRecording()
-        meshcat.PublishRecording()
-        html = meshcat.StaticHtml()
+        html = FinishRecordingHtml(meshcat)
     finally:
         del meshcat
-    if title:
-        html = html.replace("<title>Drake MeshCat</title>",
-                            f"<title>{html_lib.escape(str(title))}</title>", 1)
-    with atomic_output(path) as tmp:
-        tmp.write_text(html, encoding="utf-8")
-    return path
+    return WriteStaticHtml(html, path, title)
