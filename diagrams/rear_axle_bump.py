@@ -2,12 +2,14 @@
 vertical acceleration against spring stiffness.
 
     python diagrams/rear_axle_bump.py [--k 20,30,40,50] [--speed-kmh 20]
-        [--bump-length-m 0.5] [--duration 3] [--out rear_axle_bump]
+        [--bump-length-m 0.5] [--duration 3] [--out rear_axle_bump] [--html]
 
 Writes OUT/rear_axle_table.md and .json (per k: CG and seat peak, RMS, ISO
 2631 Wk RMS and VDV of the vertical acceleration, roll and pitch peaks,
 peak tyre loads, time lifted off), OUT/rear_axle_accel.png (the seed's
-Figure 4) and OUT/k<k>/log.csv + log.json per k; prints the table and the
+Figure 4), with --html OUT/animation.html (Meshcat: body, axle, links,
+wheels, springs, dampers, road) and OUT/k<k>/log.csv + log.json per k;
+prints the table and the
 DOF count.  Logic: drake_susp.dynamics.rear_axle.
 """
 
@@ -25,6 +27,8 @@ def main(argv=None):
     ap.add_argument("--bump-height-mm", type=float, default=80.0)
     ap.add_argument("--duration", type=float, default=3.0)
     ap.add_argument("--out", default="rear_axle_bump")
+    ap.add_argument("--html", action="store_true",
+                    help="also write OUT/animation.html of the first k's bump passage")
     a = ap.parse_args(argv)
     return run_reporting_errors("rear_axle_bump", run, a)
 
@@ -54,12 +58,20 @@ def run(a):
     out = Path(a.out)
     table = spring_sweep_markdown(sweep)
     paths = [out / "rear_axle_table.md", out / "rear_axle_table.json",
-             out / "rear_axle_accel.png"]
+             out / "rear_axle_accel.png"] + ([out / "animation.html"] if a.html else [])
     with staged_outputs(*paths) as tmp:
         tmp[str(paths[0])].write_text(table)
         tmp[str(paths[1])].write_text(json.dumps(
             [{"k_N_per_m": k, **m} for k, _, m in sweep], indent=1) + "\n")
         plot_rear_axle_sweep(sweep).savefig(tmp[str(paths[2])], dpi=110, format="png")
+        if a.html:
+            from drake_susp.viz.rig_animation import WriteRearAxleAnimationHtml
+
+            k, run_, _ = sweep[0]
+            model = MakeRearAxleDiagram(spring_stiffness=k, road=road,
+                                        speed_mps=a.speed_kmh / 3.6, duration_s=a.duration)
+            WriteRearAxleAnimationHtml(model, run_, tmp[str(paths[3])],
+                                       title=f"rear axle, k = {k / 1e3:g} N/mm")
     for k, run_, _ in sweep:
         WriteSimulationLog(run_.log, out / f"k{k / 1e3:g}")
     print(f"rear axle 2S1C, {road} at {a.speed_kmh:g} km/h -> {out}")

@@ -109,3 +109,13 @@ def test_free_decay_matches_drake_linearisation():
     fitted = fit_free_decay_hz(t, np.vstack(q + [np.gradient(x, t) for x in q]), n_modes=5)
     np.testing.assert_allclose(fitted, f_lin, rtol=0.02)
     assert np.max(c["constraint_drift_m"]) < 1e-5
+
+
+def test_bump_animation_html(tmp_path):
+    from drake_susp.viz.rig_animation import WriteRearAxleAnimationHtml
+    m = MakeRearAxleDiagram(road="bump:height_mm=80:length_m=0.5:side=left:start_m=0.5",
+                            duration_s=0.3)
+    run = RunRearAxle(m, 0.3)
+    path = WriteRearAxleAnimationHtml(m, run, tmp_path / "a.html", title="bump")
+    text = path.read_text()
+    assert "<title>bump</title>" in text and len(text) > 10000
