@@ -119,3 +119,43 @@ def test_bump_animation_html(tmp_path):
     path = WriteRearAxleAnimationHtml(m, run, tmp_path / "a.html", title="bump")
     text = path.read_text()
     assert "<title>bump</title>" in text and len(text) > 10000
+
+
+def test_welded_body_axle_follows_the_kinematic_sweep():
+    """Body welded, the left post over the bump: at every sampled instant the
+    axle's dependent coordinates (dX_P, dY_P, phi_Y, phi_Z) equal the
+    kinematic closure's at the same heave and roll.  Tolerance 0.01 mm /
+    0.001 deg: the SAP ball constraints are compliant at the micrometre
+    level (the logged drift), far above the closure solver's 1e-12 m."""
+    from drake_susp.kinematics.metrics import rpy_from_rotation
+    from drake_susp.kinematics.sweep import RunKinematicSweep
+    from drake_susp.suspension.model import MakeSuspensionModel
+
+    m = MakeRearAxleDiagram(road="bump:height_mm=80:length_m=0.5:side=left:start_m=0.5",
+                            speed_mps=20 / 3.6, duration_s=0.4, body_welded=True,
+                            time_step=5e-4)
+    run = RunRearAxle(m, 0.4)
+    drift = np.max(run.columns["constraint_drift_m"])
+    plant = m.plant
+    ctx = plant.CreateDefaultContext()
+    axle = plant.GetBodyByName("axle")
+    plant.SetPositions(ctx, m.q0)
+    X0 = plant.EvalBodyPoseInWorld(ctx, axle)
+    kin = MakeSuspensionModel("axle_2s1c")
+    checked = 0
+    for i in range(0, run.t_s.size, 80):
+        plant.SetPositionsAndVelocities(ctx, run.states[:, i])
+        X = plant.EvalBodyPoseInWorld(ctx, axle)
+        d = X.translation() - X0.translation()
+        phi_x, phi_y, phi_z = rpy_from_rotation(X.rotation().matrix() @
+                                                X0.rotation().matrix().T)
+        if abs(d[2]) < 1e-4 and abs(phi_x) < 1e-4:
+            continue
+        cols = RunKinematicSweep(kin, np.array([phi_x]), mode="roll", heave=d[2],
+                                 poses=False).columns
+        assert d[0] * 1e3 == pytest.approx(cols["dX_P_mm"][0], abs=0.01)
+        assert d[1] * 1e3 == pytest.approx(cols["dY_P_mm"][0], abs=0.01)
+        assert np.degrees(phi_y) == pytest.approx(cols["phi_Y_deg"][0], abs=1e-3)
+        assert np.degrees(phi_z) == pytest.approx(cols["phi_Z_deg"][0], abs=1e-3)
+        checked += 1
+    assert checked >= 3 and drift < 1e-5
