@@ -81,7 +81,7 @@ _ALIASES = {"bumpy": "bumps"}
 _DEFAULTS = {
     "bump": dict(height_m=0.080, length_m=0.5),
     "bumps": dict(height_m=0.050, length_m=0.5, spacing_m=3.0, count=5),
-    "sine": dict(amplitude_m=0.040),
+    "sine": dict(amplitude_m=0.040, start_m=0.0),
     "step": dict(height_m=0.050, length_m=0.0),
     "ramp": dict(height_m=0.050, length_m=1.0),
 }
@@ -345,7 +345,8 @@ def _iso_track(spec, x_lo, x_hi, rng):
     Harmonics n_i = i/L (L >= 2 (x_hi - x_lo), so nothing repeats within the
     run), amplitude sqrt(2·integral of G_d over the bin) (the realisation's
     variance is the band variance), phases uniform; then a cosine fade-in
-    over fade_m from x_lo + 0."""
+    over [0, fade_m], flat before x = 0 (so every wheel, the rear ones
+    behind x = 0, starts on a flat road)."""
     n1, n2 = ISO8608_BAND
     dx = 1.0 / (n2 * _ISO_SAMPLES_PER_WAVELENGTH)
     span = max(x_hi - x_lo, 1.0)
@@ -368,7 +369,7 @@ def _iso_track(spec, x_lo, x_hi, rng):
     keep = x <= x_hi + 2 * dx
     x, h, dh = x[keep], h[keep], dh[keep]
     if spec.fade_m > 0:
-        xi = np.clip((x - x_lo) / spec.fade_m, 0.0, 1.0)
+        xi = np.clip(x / spec.fade_m, 0.0, 1.0)
         s = 0.5 - 0.5 * np.cos(np.pi * xi)
         ds = np.where(xi < 1, 0.5 * np.pi / spec.fade_m * np.sin(np.pi * xi), 0.0)
         h, dh = h * s, dh * s + h * ds
@@ -549,7 +550,7 @@ class RoadSource:
     Made by :func:`MakeRoadSource`. Attributes:
         system: the Drake subsystem (a Diagram) with output ports
             "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2], one
-            entry per wheel.
+            entry per wheel, and "road_all" (the three stacked).
         grid: the :class:`RoadGrid` it plays back.
         trajectory: the PiecewisePolynomial of z (n_wheels x 1).
     """
@@ -587,7 +588,9 @@ def MakeRoadSource(builder, road, speed_mps, duration_s, wheel_x_offsets_m=(0.0,
         name: the subsystem's name.
 
     Output ports of ``.system`` (vectors, one entry per wheel, in the order
-    given): "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2].
+    given): "road_z" [m], "road_zdot" [m/s], "road_zddot" [m/s^2]; and
+    "road_all" = [z; zdot; zddot] (3 n_wheels, no demultiplexer: the
+    cheapest feed for a LinearSystem).
     Raises UsageError for a bad spec, speed or duration.
     """
     from pydrake.systems.framework import DiagramBuilder
@@ -604,6 +607,7 @@ def MakeRoadSource(builder, road, speed_mps, duration_s, wheel_x_offsets_m=(0.0,
     sub.Connect(src.get_output_port(), demux.get_input_port())
     for k, port in enumerate(("road_z", "road_zdot", "road_zddot")):
         sub.ExportOutput(demux.get_output_port(k), port)
+    sub.ExportOutput(src.get_output_port(), "road_all")
     system = builder.AddSystem(sub.Build())
     system.set_name(name)
     return RoadSource(system, grid, traj)
