@@ -172,12 +172,12 @@ def test_drift_over_limit_is_divergence():
 
 
 def test_sine_road_is_played_under_the_wheel():
-    """Lamat/issue sine: 40 mm, 5 m wavelength, from 2 m, at 10 m/s."""
+    """Lamat/issue sine: 40 mm, 5 m wavelength, at 10 m/s, from the spec's start."""
     rig = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
                                 speed_mps=10.0, duration_s=0.6)
     run = RunQuarterCar(rig, 0.6)
     t, z = run.t_s, run.columns["road_z_m"]
-    x = 10.0 * t - 2.0
+    x = 10.0 * t - rig.road.start_m
     expected = np.where(x >= 0, 0.04 * np.sin(2 * np.pi * x / 5.0), 0.0)
     np.testing.assert_allclose(z, expected, atol=1e-9)
     assert run.log.metadata["road"]["kind"] == "sine"
