@@ -12,7 +12,7 @@ from drake_susp.dynamics.rig_data import load_rig
 from drake_susp.suspension.sdf_export import shipped_sdf_path
 
 G = 9.81
-RIGS = ("five_link", "macpherson_405")
+RIGS = ("five_link", "macpherson_405", "double_wishbone")
 
 
 def _total_mass(plant):
