@@ -251,6 +251,7 @@ class QuarterCarRig:
     road: object = None
     speed_mps: float = 0.0
     sdf_text: str = field(repr=False, default="")
+    sdf_path: str = None
 
     def spring(self, name=None):
         name = name or self.spring_name
@@ -360,7 +361,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
                          rig_springs, spring.name, T, spring.free_length, W, tyre,
                          rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
-                         road is None, road_spec, float(speed_mps), text)
+                         road is None, road_spec, float(speed_mps), text, str(sdf_path))
 
 
 # -- initial conditions, energy and checks ---------------------------------
@@ -710,7 +711,7 @@ def LinearizeQuarterCar(rig, settle_s=4.0):
     from pydrake.systems.analysis import Simulator
 
     damped = MakeQuarterCarDiagram(rig.spec.name, rig=rig.rig, time_step=rig.time_step,
-                                   damper_scale=3.0,
+                                   damper_scale=3.0, sdf_path=rig.sdf_path,
                                    chassis_fixed=rig.chassis_fixed)
     sim = Simulator(damped.diagram)
     ctx = sim.get_mutable_context()
