@@ -15,8 +15,8 @@ Quarter-car part: the five-link quarter car (SDF-loaded linkage, 5 ball
 constraints on a discrete SAP plant, shared thin-disc tyre, road from a
 TrajectorySource, 1 kHz loggers) at dt = 1 ms on the issue's sine road
 (40 mm, 5 m, 10 m/s), 5 s; real-time factor = simulated / wall time of
-Simulator.AdvanceTo, best of --repeats, with the same plant alone as the
-in-process baseline. Target >= 5x (stretch 20x). Rear-axle part:
+Simulator.AdvanceTo, best of --repeats, with the same plant with a C++
+spring for the tyre, dropped 5 mm, as the in-process baseline. Target >= 5x (stretch 20x). Rear-axle part:
 Alexandru's model on the 80 mm bump at 20 km/h, dt = 1 ms; target >= 2x.
 
     python benchmarks/dynamics.py [--repeats 5] [--duration 5] [--full]
@@ -122,6 +122,8 @@ QUARTER_CAR_STRETCH = 20.0
 def _best_rtf(diagram, duration, repeats, prepare=None):
     from pydrake.systems.analysis import Simulator
 
+    if isinstance(diagram, tuple):
+        diagram, prepare = diagram
     best = 0.0
     for _ in range(repeats):
         sim = Simulator(diagram)
@@ -134,19 +136,39 @@ def _best_rtf(diagram, duration, repeats, prepare=None):
     return best
 
 
+def _cpp_spring_baseline(rig):
+    """The rig's plant alone with the tyre replaced by a C++ vertical
+    LinearSpringDamper (to a world point 50 m below the wheel centre, same
+    rate), started 5 mm high so SAP works as hard as on a road: the cost of
+    the plant's step without the Python tyre and the road source."""
+    from pydrake.multibody.tree import LinearSpringDamper
+    from pydrake.systems.framework import DiagramBuilder
+
+    from drake_susp.dynamics.quarter_car import _parse, lifted_positions
+
+    ctx = rig.plant.CreateDefaultContext()
+    p_WW = rig.plant.EvalBodyPoseInWorld(ctx, rig.plant.GetBodyByName(rig.tyre.body)) \
+        @ rig.tyre.p_BW
+    builder = DiagramBuilder()
+    plant = _parse(builder, rig.sdf_text, rig.time_step, finalize=False)
+    plant.AddForceElement(LinearSpringDamper(
+        plant.world_body(), p_WW - [0.0, 0.0, 50.0], plant.GetBodyByName(rig.tyre.body),
+        rig.tyre.p_BW, 50.0 + rig.wheel_load_N / rig.tyre.k, rig.tyre.k, rig.tyre.c))
+    plant.Finalize()
+    diagram = builder.Build()
+    return diagram, lambda ctx: plant.SetPositions(
+        plant.GetMyMutableContextFromRoot(ctx), lifted_positions(plant, rig.q0, 0.005))
+
+
 def quarter_car_part(repeats=3, duration=5.0):
     """Print the five-link quarter car's real-time factor; returns the
     missed targets."""
-    from pydrake.systems.framework import DiagramBuilder
-
-    from drake_susp.dynamics.quarter_car import MakeQuarterCarDiagram, _parse
+    from drake_susp.dynamics.quarter_car import MakeQuarterCarDiagram
 
     rig = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
                                 speed_mps=10.0, duration_s=duration, time_step=1e-3)
     rtf = _best_rtf(rig.diagram, duration, repeats)
-    builder = DiagramBuilder()
-    _parse(builder, rig.sdf_text, 1e-3)
-    base = _best_rtf(builder.Build(), duration, repeats)
+    base = _best_rtf(_cpp_spring_baseline(rig), duration, repeats)
     ok = rtf >= QUARTER_CAR_TARGET
     print(f"quarter car five_link (dt 1 ms, {rig.plant.num_constraints()} ball constraints "
           f"({3 * rig.plant.num_constraints()} rows), "
@@ -155,8 +177,9 @@ def quarter_car_part(repeats=3, duration=5.0):
     print(f"  rig (tyre, road, loggers): {rtf:6.2f}x real time   target >= "
           f"{QUARTER_CAR_TARGET:g}x: {'PASS' if ok else 'FAIL'}   stretch {QUARTER_CAR_STRETCH:g}x:"
           f" {'PASS' if rtf >= QUARTER_CAR_STRETCH else 'FAIL'}")
-    print(f"  baseline, the same plant alone: {base:6.2f}x real time "
-          f"(rig / baseline = {rtf / base:.2f})")
+    print(f"  baseline, the same plant with a C++ spring for the tyre, dropped 5 mm: "
+          f"{base:6.2f}x real time (rig / baseline = {rtf / base:.2f}; load average "
+          f"{os.getloadavg()[0]:.2f})")
     return [] if ok else [f"quarter car real-time factor {rtf:.2f} < {QUARTER_CAR_TARGET:g}"]
 
 

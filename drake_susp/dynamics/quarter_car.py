@@ -103,14 +103,17 @@ def _rig_sdf_text(sdf_path, corner_mass, chassis_fixed, free_lengths, damper_sca
     return ET.tostring(tree.getroot(), encoding="unicode")
 
 
-def _parse(builder, text, time_step):
+def _parse(builder, text, time_step, finalize=True):
+    """A discrete SAP plant in ``builder`` with the SDF ``text`` parsed
+    (finalized unless ``finalize`` is False, for adding force elements)."""
     plant = builder.AddSystem(MultibodyPlant(time_step))
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     # Output ports from the current state (the tyre reads the body poses);
     # the sampled-port bookkeeping costs ~30 % of a step here.
     plant.SetUseSampledOutputPorts(False)
     Parser(plant).AddModelsFromString(text, "sdf")
-    plant.Finalize()
+    if finalize:
+        plant.Finalize()
     return plant
 
 

@@ -28,9 +28,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import (DiscreteContactApproximation,
-                                     ExternallyAppliedSpatialForceMultiplexer, MultibodyPlant)
+from pydrake.multibody.plant import ExternallyAppliedSpatialForceMultiplexer
 from pydrake.multibody.tree import LinearBushingRollPitchYaw, LinearSpringDamper
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, ConstantVectorSource, VectorLogSink
@@ -39,8 +37,8 @@ from scipy.linalg import null_space
 from drake_susp.core.errors import SuspensionDataError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
 from drake_susp.dynamics.quarter_car import (AdvanceRig, RigRun, _constraint_jacobian, _line,
-                                             _max_drift, _point_jacobian, _point_position,
-                                             _rig_sdf_text, mechanical_energy)
+                                             _max_drift, _parse, _point_jacobian,
+                                             _point_position, _rig_sdf_text, mechanical_energy)
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
 from drake_susp.dynamics.stops import StopForceSystem, StopParams
 from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
@@ -173,14 +171,6 @@ class RearAxleModel:
     stops: list = field(default_factory=list)
 
 
-def _parse(builder, text, time_step):
-    plant = builder.AddSystem(MultibodyPlant(time_step))
-    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
-    plant.SetUseSampledOutputPorts(False)
-    Parser(plant).AddModelsFromString(text, "sdf")
-    return plant
-
-
 def _wheel_defs(spec):
     g = spec.guided
     return [(w.side, w.center - g.origin, np.asarray(w.spin_axis, float), w.loaded_radius)
@@ -235,7 +225,6 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
     probe = _parse(probe_builder, _rig_sdf_text(sdf_path, d.mass, False, {}, 1.0,
                                                 joint_type="ball", joint_point=d.spherical_joint,
                                                 com=d.com, inertia=I_cg), time_step)
-    probe.Finalize()
     ctx = probe.CreateDefaultContext()
     X_WA = probe.EvalBodyPoseInWorld(ctx, probe.GetBodyByName(axle))
     N = null_space(_constraint_jacobian(probe, ctx, balls), rcond=1e-9)
@@ -255,7 +244,7 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
                for s, T in zip(springs, tensions)]
 
     builder = DiagramBuilder()
-    plant = _parse(builder, text, time_step)
+    plant = _parse(builder, text, time_step, finalize=False)
     plant.set_name("plant")
     body_A, body_B = plant.GetBodyByName(BODY), plant.GetBodyByName(axle)
     for s in springs + dampers:
