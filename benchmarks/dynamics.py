@@ -15,9 +15,10 @@ Quarter-car part: the five-link quarter car (SDF-loaded linkage, 5 ball
 constraints on a discrete SAP plant, shared thin-disc tyre, road from a
 TrajectorySource, 1 kHz loggers) at dt = 1 ms on the issue's sine road
 (40 mm, 5 m, 10 m/s), 5 s; real-time factor = simulated / wall time of
-Simulator.AdvanceTo, best of --repeats, with the same plant with a C++
-spring for the tyre, dropped 5 mm, as the in-process baseline. Target >= 5x (stretch 20x). Rear-axle part:
-Alexandru's model on the 80 mm bump at 20 km/h, dt = 1 ms; target >= 2x.
+Simulator.AdvanceTo, best of 3, with the same plant with a C++ spring for
+the tyre, dropped 5 mm, as the in-process baseline. Target >= 5x (stretch
+20x). Rear-axle part: Alexandru's model on the 80 mm bump at 20 km/h,
+dt = 1 ms; target >= 2x.
 
     python benchmarks/dynamics.py [--repeats 5] [--duration 5] [--full]
         [--parts ride,quarter_car,rear_axle]
