@@ -15,7 +15,7 @@ from drake_susp.loads import (ComputeJointLoads, fallah_columns, virtual_work_ro
 from drake_susp.suspension.model import MakeSuspensionModel
 
 KV = JacobianWrtVariable.kV
-MODELS = ["macpherson_405", "five_link", "axle_2s1c"]
+MODELS = ["macpherson_405", "five_link", "axle_2s1c", "double_wishbone"]
 
 
 @pytest.fixture(scope="module", params=MODELS)
@@ -188,7 +188,7 @@ def test_constraint_jacobian_matches_the_kinematic_closure(loaded):
 
 def test_road_force_by_work_energy():
     """Fallah eqs. 13-17: F_R = (dE/dt + dU/dt - W_C0 - damper power)/z_r'."""
-    for name in ("macpherson_405", "five_link"):
+    for name in ("macpherson_405", "five_link", "double_wishbone"):
         model = MakeSuspensionModel(name)
         t = np.linspace(0.0, 2 * np.pi / 5, 201)
         motion = RunMotionAnalysis(model, t, *sinusoidal_travel(t, 0.06, 5.0))
@@ -204,7 +204,7 @@ def test_road_force_by_work_energy():
 
 
 def test_road_force_by_virtual_work_quasi_static():
-    for name in ("macpherson_405", "five_link"):
+    for name in ("macpherson_405", "five_link", "double_wishbone"):
         model = MakeSuspensionModel(name)
         s = np.linspace(-0.05, 0.05, 5)
         zero = np.zeros_like(s)

@@ -81,7 +81,7 @@ def test_five_link_rods_as_an_independent_truss():
         assert res.links[n]["shear_N"][0] < 1e-9 * scale
 
 
-@pytest.mark.parametrize("name", ["macpherson_405", "five_link"])
+@pytest.mark.parametrize("name", ["macpherson_405", "five_link", "double_wishbone"])
 def test_vertical_spring_force_by_virtual_work(name):
     """No weight, vertical load F at the contact patch: the spring tension is
     T = F dz_C/ds / (dl/ds), with dl/ds the kinematic sweep's motion ratio."""
@@ -101,7 +101,8 @@ def test_vertical_spring_force_by_virtual_work(name):
                       rtol=1e-6)
 
 
-@pytest.mark.parametrize("name", ["macpherson_405", "five_link", "axle_2s1c"])
+@pytest.mark.parametrize("name", ["macpherson_405", "five_link", "axle_2s1c",
+                                  "double_wishbone"])
 def test_chassis_carries_the_wheel_loads_and_the_weights(name):
     model = MakeSuspensionModel(name)
     res = ComputeLoadCases(model)
@@ -113,6 +114,52 @@ def test_chassis_carries_the_wheel_loads_and_the_weights(name):
     m = model.spec.extra["load_cases"]["corner_mass_kg"]
     assert np.allclose(res.contact_force_N[:, :, 2], m * G0)
     assert res.cases == ["vertical", "cornering", "braking"]
+
+
+def test_double_wishbone_arms_by_independent_statics():
+    """No weight, a general load at the contact patch.  From the geometry
+    alone: the upright (6 equations) and each arm's moment about its hinge
+    line (2) give the two ball forces (3 + 3), the tie-rod axial force and
+    the spring tension.  The hinge reactions then balance the ball forces."""
+    model = _weightless("double_wishbone")
+    res = ComputeLoadCases(model, {"mixed": (-0.5, 0.7, 1.0)})
+    L = res.loads
+    plant, ctx = model.plant, model.context
+    q0, _ = AssembleModel(model)
+    plant.SetPositions(ctx, q0)
+    F, C = res.contact_force_N[0, 0], L.drive_point_m[0, 0]
+    pos = lambda body, p: plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(body)).multiply(p)
+    ball = {b.link: b for b in model.balls}
+    spec = model.spec
+    A, b = np.zeros((8, 8)), np.zeros(8)
+    for k, arm in enumerate(["upper_control_arm", "lower_control_arm"]):
+        Q = pos(arm, ball[arm].p_AP)                 # ball centre
+        A[:3, 3 * k:3 * k + 3] = np.eye(3)           # force of the arm on the upright
+        A[3:6, 3 * k:3 * k + 3] = _cross_matrix(Q)
+        link = next(l for l in spec.links if l.name == arm)
+        H0, H1 = (spec.point(p) for p in link.chassis)
+        e = (H1 - H0) / np.linalg.norm(H1 - H0)
+        A[6 + k, 3 * k:3 * k + 3] = np.cross(Q - H0, e)    # e . ((Q - H0) x (-f))
+    P, Q = pos("tierod", np.zeros(3)), pos("tierod", ball["tierod"].p_AP)
+    u = (Q - P) / np.linalg.norm(Q - P)
+    A[:3, 6], A[3:6, 6] = -u, np.cross(Q, -u)        # tension pulls the upright to P
+    spring = next(s for s in model.springs if s[0] == "spring")
+    Hs, S = spring[2], pos("lower_control_arm", spring[4])
+    us = (S - Hs) / np.linalg.norm(S - Hs)
+    H0, H1 = (spec.point(p) for p in spec.links[1].chassis)
+    e = (H1 - H0) / np.linalg.norm(H1 - H0)
+    A[7, 7] = e @ np.cross(S - H0, -us)              # tension pulls S towards Hs
+    b[:3], b[3:6] = -F, -np.cross(C, F)
+    x = np.linalg.solve(A, b)
+    scale = np.linalg.norm(F)
+    for k, arm in enumerate(["upper_control_arm", "lower_control_arm"]):
+        assert np.allclose(L.reactions[f"{arm}_ball"].F_W[0], x[3 * k:3 * k + 3],
+                           atol=1e-9 * scale), arm
+    assert np.isclose(res.links["tierod"]["axial_N"][0], x[6], atol=1e-9 * scale)
+    assert np.isclose(res.support_tension_N["spring"][0], x[7], atol=1e-9 * scale)
+    # the weightless upper arm: its hinge force balances the ball force on it (-x)
+    h = res.links["upper_control_arm"]
+    assert np.allclose(h["hinge_F_N"][0], x[:3], atol=1e-9 * scale)
 
 
 def test_axle_vertical_case_is_symmetric():

@@ -92,3 +92,19 @@ def test_redundant_constraint_set(capsys, tmp_path):
                                     "sine:samples=1000001"])
 def test_bad_motion_spec(capsys, tmp_path, motion):
     _bad(["loads", "five_link", "--motion", motion], capsys, tmp_path)
+
+
+def test_double_wishbone_case_table_and_motion(tmp_path):
+    js, csv, png = tmp_path / "dw.json", tmp_path / "dw.csv", tmp_path / "dw.png"
+    assert main(["loads", "double_wishbone", "--case", "all", "--json", str(js)]) == 0
+    table = json.loads(js.read_text())
+    assert set(table["cases"]) == {"vertical", "cornering", "braking"}
+    assert table["corner_mass_kg"] == 600.0
+    for case in table["cases"].values():
+        assert {"upper_control_arm_revolute", "lower_control_arm_ball",
+                "tierod_ball"} <= set(case["joints"])
+    assert main(["loads", "double_wishbone", "--motion", SHORT, "--csv", str(csv),
+                 "--plot", str(png)]) == 0
+    cols = read_columns_csv(csv)
+    assert len(cols["t_s"]) == 41 and "lower_control_arm_revolute_Mz_J_Nm" in cols
+    assert png.stat().st_size > 10_000

@@ -88,6 +88,17 @@ force_elements:
      point: spring_arm, damping: 22459.0}
 steering:
   rack_direction: [0.0, 1.0, 0.0]
+load_cases:
+  # Chosen: a rear corner of Chrono's generic vehicle (Vehicle_DoubleWishbones_ARB.json,
+  # where this suspension is the rear axle).  Generic chassis 2086.52 kg with
+  # its COM 0.056 m ahead of mid-wheelbase, axles at +-1.25 m: 1090 kg sprung
+  # on the rear axle, 545 kg per corner; plus the upright and spindle (34.2 kg),
+  # the wheel (18 kg) and a share of the arms: about 600 kg.  Chrono's own
+  # spring preload (free length 0.339 m) carries 5959 N = 608 kg at design.
+  corner_mass: 600.0          # kg at the contact patch for 1 g
+  lateral_g: 0.8
+  longitudinal_g: 0.8
+  support: [spring]           # the coil spring carries the load (preloaded to design)
 # Vehicle data (Chrono's generic vehicle, Vehicle_DoubleWishbones_ARB.json,
 # where this suspension is the driven rear axle): wheelbase 2.5 m; CG height
 # 0.759 m = chassis COM z 0.213 m + suspension location 0.21 m + wheel
