@@ -191,4 +191,8 @@ def _run_case(args, model):
             else:
                 f = d["top_mount_F_N"][n]
                 print(f"   {link}: top mount force ({f[0]:.1f}, {f[1]:.1f}, {f[2]:.1f}) N")
+        for name, b in res.bushings.items():
+            f, m = b["F_B_N"][n], b["M_B_Nm"][n]
+            print(f"   bushing {name}: force ({f[0]:.1f}, {f[1]:.1f}, {f[2]:.1f}) N, moment "
+                  f"({m[0]:.2f}, {m[1]:.2f}, {m[2]:.2f}) N m on the link, bushing frame")
     return 0

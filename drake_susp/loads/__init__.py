@@ -12,4 +12,5 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".energy": ["work_energy_road_force", "virtual_work_road_force"],
     ".fallah": ["fallah_columns", "fallah_aliases", "is_macpherson", "FALLAH_JOINTS"],
     ".cases": ["ComputeLoadCases", "LoadCaseResult", "STANDARD_CASES"],
+    ".bushings": ["bushing_loads"],
 })

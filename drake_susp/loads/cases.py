@@ -16,7 +16,7 @@ wheel is the outer one; for a right corner, to its left); braking 1 g up
 plus ``longitudinal_g`` rearward.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.multibody.tree import MultibodyForces
@@ -25,6 +25,7 @@ from drake_susp.core.errors import SuspensionDataError, UsageError
 from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.loads import wrenches as wr
+from drake_susp.loads.bushings import bushing_loads
 from drake_susp.loads.inverse_dynamics import JointLoadsResult, LoadSolver
 
 __all__ = ["STANDARD_CASES", "LoadCaseResult", "ComputeLoadCases", "link_loads"]
@@ -43,7 +44,10 @@ class LoadCaseResult:
     compressed spring is negative); ``loads``: the
     :class:`~drake_susp.loads.inverse_dynamics.JointLoadsResult` (one
     sample per case; ``drive_force_N`` holds the vertical contact forces);
-    ``links``: link name -> summary (see :func:`link_loads`)."""
+    ``links``: link name -> summary (see :func:`link_loads`);
+    ``bushings``: bushing name -> its share of its joint's reaction in the
+    rigid-bushing limit (see :func:`drake_susp.loads.bushings.bushing_loads`:
+    ``F_B_N``, ``M_B_Nm`` (n_cases, 3) on the link, bushing frame)."""
     model: str
     cases: list
     corner_mass_kg: float
@@ -51,6 +55,7 @@ class LoadCaseResult:
     support_tension_N: dict
     loads: JointLoadsResult
     links: dict
+    bushings: dict = field(default_factory=dict)
 
     def table(self):
         """JSON-ready dict: per case, every joint's force and moment (world
@@ -73,6 +78,11 @@ class LoadCaseResult:
                 "joints": joints,
                 "links": {k: {f: v[n] if isinstance(v, np.ndarray) else v
                               for f, v in d.items()} for k, d in self.links.items()},
+                "bushings": {k: {"joint": b["joint"], "point_m": b["point_m"],
+                                 "F_B_N": b["F_B_N"][n], "M_B_Nm": b["M_B_Nm"][n],
+                                 "F_W_N": b["F_W_N"][n], "M_W_Nm": b["M_W_Nm"][n],
+                                 "frame_axes_W": b["R_WB"].T}
+                             for k, b in self.bushings.items()},
                 "chassis_F_N": L.chassis.F_W[n], "chassis_M_about_origin_Nm": L.chassis.M_W[n]}
         return out
 
@@ -172,6 +182,7 @@ def ComputeLoadCases(model, cases=STANDARD_CASES, options=SolveOptions()):
                             {sup["name"]: tensions[:, k] for k, sup in enumerate(supports)},
                             loads, {})
     result.links = link_loads(model, loads)
+    result.bushings = bushing_loads(model, loads, q0)
     return result
 
 

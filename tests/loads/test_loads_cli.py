@@ -103,6 +103,9 @@ def test_double_wishbone_case_table_and_motion(tmp_path):
     for case in table["cases"].values():
         assert {"upper_control_arm_revolute", "lower_control_arm_ball",
                 "tierod_ball"} <= set(case["joints"])
+        assert set(case["bushings"]) == {"uca_front_bushing", "uca_back_bushing",
+                                         "lca_front_bushing", "lca_back_bushing"}
+        assert case["bushings"]["lca_back_bushing"]["joint"] == "lower_control_arm_revolute"
     assert main(["loads", "double_wishbone", "--motion", SHORT, "--csv", str(csv),
                  "--plot", str(png)]) == 0
     cols = read_columns_csv(csv)
