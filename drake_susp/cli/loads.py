@@ -26,6 +26,10 @@ def add_parser(sub):
                    help="axle: how the two wheels follow the travel")
     p.add_argument("--drive", default="contact_patch", choices=["contact_patch", "wheel_center"],
                    help="where the road force acts (default: the contact patch)")
+    p.add_argument("--preload", default="load_case", choices=["load_case", "data"],
+                   help="--motion: spring preload; load_case (default): the support springs "
+                        "carry the vertical load case (load_cases.corner_mass) at design, so "
+                        "the road force is the tyre load; data: the data file's free lengths")
     p.add_argument("--joints", help="comma-separated joints to output (default all; "
                                     "MacPherson: Fallah's A0, A, B0, B, C0, C, J also)")
     p.add_argument("--csv", help="--motion: write the reaction time histories here")
@@ -109,12 +113,17 @@ def _run_motion(args, model, m):
     from drake_susp.kinematics.motion import RunMotionAnalysis, sinusoidal_travel
     from drake_susp.loads import ComputeJointLoads, fallah_columns
     from drake_susp.loads.inverse_dynamics import reaction_columns
+    from drake_susp.loads.preload import PreloadModel, lift_off_note
 
     t = np.linspace(0.0, m["duration_s"], m["samples"])
     z = sinusoidal_travel(t, m["amplitude_mm"] * 1e-3, m["omega"])
     with staged_outputs(args.csv, args.plot, args.json) as tmp:
         motion = RunMotionAnalysis(model, t, *z, mode=args.mode, points=False)
+        springs = {}
+        if args.preload == "load_case":
+            model, springs = PreloadModel(model)
         res = ComputeJointLoads(model, motion, drive=args.drive)
+        warning = lift_off_note(res)
         names, aliases = args.selected
         cols = reaction_columns(res, names)
         fallah = fallah_columns(res, model.spec)
@@ -141,12 +150,27 @@ def _run_motion(args, model, m):
                                  f"{m['omega']:g} t), reactions on the outboard body")
         if args.json:
             write_json({"model": model.spec.name, "motion": m, "drive": args.drive,
+                        "preload": args.preload,
+                        "preloaded_springs": {k: vars(v) for k, v in springs.items()},
+                        "road_force_N": {"min": float(res.drive_force_N.min()),
+                                         "max": float(res.drive_force_N.max())},
+                        "lift_off_samples": int(res.lift_off.any(axis=1).sum()),
                         "peaks": peaks,
                         "fallah_peaks": {k: float(np.abs(v).max()) for k, v in fallah.items()}},
                        tmp[args.json])
     print(f"{model.spec.name}: {len(t)} samples, z = {m['amplitude_mm']:g} mm sin({m['omega']:g} t),"
           f" road force {res.drive_force_N.min():.1f} .. {res.drive_force_N.max():.1f} N, "
           f"min reciprocal condition {res.rcond.min():.2e}")
+    if args.preload == "load_case" and not springs:
+        print("  preload: no support spring (support lines); the data file's force elements "
+              "as given")
+    for sp in springs.values():
+        print(f"  preload: {sp.name} carries {sp.tension_N:.1f} N at design (free length "
+              f"{sp.free_length_m * 1e3:.1f} -> {sp.preloaded_free_length_m * 1e3:.1f} mm; the "
+              f"data file's gives {sp.data_tension_N:.1f} N)")
+    if warning:
+        import sys
+        print(warning, file=sys.stderr)
     width = max(len(n) for n in peaks)
     for name, p in peaks.items():
         alias = [a for a, n in aliases.items() if n == name]

@@ -13,4 +13,5 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".fallah": ["fallah_columns", "fallah_aliases", "is_macpherson", "FALLAH_JOINTS"],
     ".cases": ["ComputeLoadCases", "LoadCaseResult", "STANDARD_CASES"],
     ".bushings": ["bushing_loads"],
+    ".preload": ["PreloadModel", "SpringPreload", "PRELOADS", "lift_off_note"],
 })

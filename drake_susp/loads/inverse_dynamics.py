@@ -128,6 +128,12 @@ class JointLoadsResult:
     wheel_sides: tuple = ()
     system: tuple = field(default=None, repr=False)
 
+    @property
+    def lift_off(self):
+        """(N, nw) bool: the road force is negative (it would have to pull:
+        the tyre lifts off there)."""
+        return self.drive_force_N < 0
+
     def reaction(self, name):
         if name not in self.reactions:
             raise UsageError(f"unknown joint '{name}'; known: {', '.join(self.reactions)}")
@@ -415,13 +421,16 @@ def _store_bushing(plant, ctx, e, F, n):
 def reaction_columns(result, names=None):
     """Time-history columns of ``result`` (name -> (N,) array, units in the
     names): ``t_s``, ``travel_mm``, ``F_R_<side>_N`` (upward road force),
-    for every reaction ``<joint>_F{x,y,z}_W_N``, ``<joint>_M{x,y,z}_W_Nm``
-    (world) and ``..._J_N``/``..._J_Nm`` (joint frame Jc), the steering
-    rack force, the spring-damper tensions and bushing torques.
-    ``names`` restricts the reactions (unknown names raise UsageError)."""
+    ``F_R_<side>_lift_off`` (1 where that road force is negative: the tyre
+    would lift off, else 0), for every reaction ``<joint>_F{x,y,z}_W_N``,
+    ``<joint>_M{x,y,z}_W_Nm`` (world) and ``..._J_N``/``..._J_Nm`` (joint
+    frame Jc), the steering rack force, the spring-damper tensions and
+    bushing torques.  ``names`` restricts the reactions (unknown names raise
+    UsageError)."""
     cols = {"t_s": result.t_s, "travel_mm": result.travel_m * 1e3}
     for i, side in enumerate(result.wheel_sides):
         cols[f"F_R_{side}_N"] = result.drive_force_N[:, i]
+        cols[f"F_R_{side}_lift_off"] = result.lift_off[:, i].astype(float)
     for name in names if names is not None else result.reactions:
         r = result.reaction(name)
         for frame, F, M in (("W", r.F_W, r.M_W), ("J", r.F_J, r.M_J)):

@@ -10,8 +10,8 @@ from pydrake.multibody.tree import (ForceElementIndex, JacobianWrtVariable, Join
 
 from drake_susp.kinematics.assembly import AssembleModel
 from drake_susp.kinematics.motion import RunMotionAnalysis, sinusoidal_travel
-from drake_susp.loads import (ComputeJointLoads, fallah_columns, virtual_work_road_force,
-                              work_energy_road_force)
+from drake_susp.loads import (ComputeJointLoads, PreloadModel, fallah_columns,
+                              virtual_work_road_force, work_energy_road_force)
 from drake_susp.suspension.model import MakeSuspensionModel
 
 KV = JacobianWrtVariable.kV
@@ -186,10 +186,18 @@ def test_constraint_jacobian_matches_the_kinematic_closure(loaded):
         assert np.allclose(Jc[n], s.closure.evaluate()[1], atol=1e-12)
 
 
+def _with_and_without_preload(names):
+    """Each model with the data file's springs, then preloaded to the
+    vertical load case."""
+    for name in names:
+        model = MakeSuspensionModel(name)
+        yield model
+        yield PreloadModel(model)[0]
+
+
 def test_road_force_by_work_energy():
     """Fallah eqs. 13-17: F_R = (dE/dt + dU/dt - W_C0 - damper power)/z_r'."""
-    for name in ("macpherson_405", "five_link", "double_wishbone"):
-        model = MakeSuspensionModel(name)
+    for model in _with_and_without_preload(("macpherson_405", "five_link", "double_wishbone")):
         t = np.linspace(0.0, 2 * np.pi / 5, 201)
         motion = RunMotionAnalysis(model, t, *sinusoidal_travel(t, 0.06, 5.0))
         res = ComputeJointLoads(model, motion)
@@ -204,8 +212,7 @@ def test_road_force_by_work_energy():
 
 
 def test_road_force_by_virtual_work_quasi_static():
-    for name in ("macpherson_405", "five_link", "double_wishbone"):
-        model = MakeSuspensionModel(name)
+    for model in _with_and_without_preload(("macpherson_405", "five_link", "double_wishbone")):
         s = np.linspace(-0.05, 0.05, 5)
         zero = np.zeros_like(s)
         res = ComputeJointLoads(model, RunMotionAnalysis(model, s, s, zero, zero))
