@@ -1,8 +1,10 @@
 """Joint-loads benchmark: inverse dynamics along a 1001-sample motion
 (z = 80 mm sin(5 t), one period) for the MacPherson and the five-link, in
 ms per sample, against a plain ``numpy.linalg.lstsq`` solve of the same
-equations [B, J_c^T] [u; lambda] = ID(q, v, vdot) in the same run.  A
-report: the exit status is 0 regardless; the last line is "ALL TARGETS
+equations [B, J_c^T] [u; lambda] = ID(q, v, vdot) in the same run, with
+the springs preloaded to the vertical load case (``PreloadModel``, as the
+CLI does by default); then the MacPherson's peak reaction at each of
+Fallah's joints under that motion.  A report: the exit status is 0 regardless; the last line is "ALL TARGETS
 MET" or "TARGETS MISSED: ...".
 
     python benchmarks/loads.py        # options: --repeats N, --samples N
@@ -19,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from benchmarks.kinematics import _load, _time                                 # noqa: E402
 from drake_susp.kinematics.motion import RunMotionAnalysis, sinusoidal_travel  # noqa: E402
-from drake_susp.loads import ComputeJointLoads                                  # noqa: E402
+from drake_susp.loads import ComputeJointLoads, PreloadModel, fallah_columns    # noqa: E402
 from drake_susp.suspension.model import MakeSuspensionModel                    # noqa: E402
 
 #: ms per sample of ComputeJointLoads on a 1001-sample motion.
@@ -39,6 +41,26 @@ def _ours(A, b):
     return np.einsum("nij,nj->ni", Ainv, b)
 
 
+def _peaks(res, spec):
+    """One line per Fallah joint: peak |F|, where, peak components."""
+    cols = fallah_columns(res, spec)
+    t, z = res.t_s, res.travel_m * 1e3
+    lines = []
+    for j in ("A0", "A", "B0", "B", "C0", "C", "J"):
+        F = np.column_stack([cols[f"{j}_F{a}_N"] for a in "xyz"])
+        n = int(np.argmax(np.linalg.norm(F, axis=1)))
+        comp = ", ".join(f"{np.abs(F[:, i]).max():.1f}" for i in range(3))
+        extra = (f"; |M_x| {np.abs(cols['A0_Mx_Nm']).max():.1f} N m, |M_z| "
+                 f"{np.abs(cols['A0_Mz_Nm']).max():.1f} N m") if j == "A0" else ""
+        lines.append(f"{j:<3} peak |F| {np.linalg.norm(F[n]):8.1f} N at t = {t[n]:.3f} s, "
+                     f"z = {z[n]:+.1f} mm; peak |F_x|, |F_y|, |F_z| {comp} N{extra}")
+    for key in ("spring_force_N", "damper_force_N", "F_R_N"):
+        lines.append(f"{key}: {cols[key].min():.1f} .. {cols[key].max():.1f}")
+    lines.append(f"R_C0_Nm: <= {cols['R_C0_Nm'].max():.4f}; steering rack force: <= "
+                 f"{np.abs(res.lock_force_N).max():.1f} N")
+    return lines
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
@@ -55,7 +77,10 @@ def main(argv=None):
     for name in MODELS:
         model = MakeSuspensionModel(name)
         kin_best, _, motion = _time(lambda: RunMotionAnalysis(model, t, *z, points=False), 2)
+        model, _ = PreloadModel(model)
         best, med, res = _time(lambda: ComputeJointLoads(model, motion, keep_system=True), reps)
+        if name == "macpherson_405":
+            peaks = _peaks(res, model.spec)
         A, b = res.system
         ls_best, ls_med, x_ls = _time(lambda: _lstsq(A, b), reps)
         our_best, our_med, x = _time(lambda: _ours(A, b), reps)
@@ -85,6 +110,11 @@ def main(argv=None):
           "place of the solve stage; agree: max |x_lstsq - x| / max |x|; kinematics: "
           "RunMotionAnalysis(..., points=False), the loop-closed q, v, vdot (not part of the "
           "target); total: kinematics + loads, for information.")
+    print()
+    print("macpherson_405 peaks (springs preloaded to the vertical load case), forces on the "
+          "outboard body, world axes:")
+    for line in peaks:
+        print("  " + line)
     print(f"end: {_load()}")
     print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
     return 0
