@@ -39,6 +39,10 @@ def plot_reactions(result, path, names=None, labels=None, title=None, extra=None
         axF.plot(t, series, "--", label=label)
     for i, side in enumerate(result.wheel_sides):
         axR.plot(t, result.drive_force_N[:, i], label=f"road force F_R ({side})")
+    lift = (result.drive_force_N < 0).any(axis=1)
+    if lift.any():                      # the tyre would lift off: a rigid contact cannot pull
+        axR.fill_between(t, 0, 1, where=lift, color="red", alpha=0.15,
+                         transform=axR.get_xaxis_transform(), label="F_R < 0: lift-off")
     for el, d in result.elements.items():
         if "tension_N" in d:
             axR.plot(t, d["tension_N"], label=f"{el} tension")
