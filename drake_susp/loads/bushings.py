@@ -36,13 +36,15 @@ def _skew(r):
     return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
 
 
-def _joint_of(model, bushing, names):
+def _joint_of(model, bushing, loads):
     """(reaction name, +1 if the link is the reaction's outboard body else
     -1) of the rigid joint the bushing stands for."""
     link = next(l for l in model.spec.links if l.name == bushing.link)
     if bushing.point in link.guided:
         return f"{link.name}_ball", -1.0          # a ball's outboard body is the carrier
-    joint = next(n for n in names if n.startswith(link.name + "_") and not n.endswith("_ball"))
+    child = loads.table.index(link.name)          # the tree joint holding the link
+    joint = next(j["name"] for j in loads.table.joints
+                 if j["child"] == child and j["name"] in loads.reactions)
     return joint, 1.0
 
 
@@ -72,7 +74,7 @@ def bushing_loads(model, loads, q):
     bushings = spec.extra.get("bushings") or ()
     groups = {}
     for b in bushings:
-        groups.setdefault(_joint_of(model, b, loads.reactions), []).append(b)
+        groups.setdefault(_joint_of(model, b, loads), []).append(b)
     out = {}
     for (name, sign), members in groups.items():
         r = loads.reactions[name]

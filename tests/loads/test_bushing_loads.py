@@ -18,19 +18,23 @@ LOAD = 1000.0                                   # N
 CASES = {"lateral": (0.0, LOAD, 0.0), "braking": (-LOAD, 0.0, 0.0)}
 
 
-def _stiff_variant(tmp_path, name, k):
-    """The shipped bushings scaled so the softest translational stiffness
-    is ``k``, with no stiffness in the rigid joint's free directions (an
-    RS arm's hinge spin, an SS rod's bending at its universal joint)."""
+def _stiff_variant(tmp_path, name, k, extra=()):
+    """The shipped bushings (plus ``extra`` ones) scaled so the softest
+    translational stiffness is ``k``, with no stiffness in the rigid joint's
+    free directions (an RS arm's hinge spin, an SS rod's bending at its
+    universal joint, every rotation at a ball)."""
     raw = yaml.safe_load(resolve_model_path(name).read_text())
+    raw["bushings"] += list(extra)
     types = {l["name"]: l["type"] for l in raw["links"]}
     scale = k / min(min(b["translational_stiffness"]) for b in raw["bushings"])
     for b in raw["bushings"]:
         b["translational_stiffness"] = [scale * v for v in b["translational_stiffness"]]
         kr = [scale * v for v in b["rotational_stiffness"]]
-        free = (0,) if types[b["link"]] == "RS" else (0, 1)
+        at_ball = any(l["name"] == b["link"] and b["point"] == l["guided"]
+                      for l in raw["links"])
+        free = (0, 1, 2) if at_ball else (0,) if types[b["link"]] == "RS" else (0, 1)
         b["rotational_stiffness"] = [0.0 if i in free else v for i, v in enumerate(kr)]
-    path = tmp_path / f"{name}_{k:g}.yaml"
+    path = tmp_path / f"{name}_{k:g}_{len(extra)}.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     model = MakeSuspensionModel(path)
     model.plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
@@ -80,6 +84,17 @@ def test_bushing_forces_are_the_compliance_rigid_limit(tmp_path, name):
     assert scale > 0.1 * LOAD
     assert dF9 < 2e-5 * scale and dM9 < 2e-5 * scale, (dF9, dM9, scale)
     assert dF9 < 0.2 * dF8 or dF9 < 1e-6 * scale, (dF8, dF9)
+
+
+def test_a_guided_end_bushing_carries_its_ball_force(tmp_path):
+    """A bushing at the tie rod's upright end (it replaces the ball joint
+    in the compliance plant) carries the ball's force, none of its moment."""
+    tie = {"name": "tierod_outer_bushing", "link": "tierod", "point": "tierod_upright",
+           "frame": "link", "translational_stiffness": [3e6, 3e6, 6e6],
+           "rotational_stiffness": [0.0, 0.0, 0.0]}
+    model = _stiff_variant(tmp_path, "double_wishbone", 1e9, [tie])
+    dF, dM, scale = _deviation(model, _rig(model))
+    assert dF < 2e-5 * scale and dM < 2e-5 * scale, (dF, dM, scale)
 
 
 @pytest.mark.parametrize("name", MODELS)
