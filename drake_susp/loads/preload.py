@@ -45,6 +45,10 @@ def PreloadModel(model, options=SolveOptions()):
     from drake_susp.loads.cases import ComputeLoadCases
     from drake_susp.suspension.model import MakeSuspensionModel
 
+    if model.spec.extra.get("load_cases") is None:
+        raise SuspensionDataError(model.spec.source_file, "load_cases",
+                                  "missing: give corner_mass (kg) so that the springs carry the "
+                                  "corner at design, or keep the file's springs (--preload data)")
     res = ComputeLoadCases(model, ["vertical"], options)
     elements = res.loads.elements
     spec = model.spec

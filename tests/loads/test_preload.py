@@ -83,3 +83,17 @@ def test_cli_data_preload_option(tmp_path, capsys):
                  "--preload", "data"]) == 0
     assert "lift off" in capsys.readouterr().err
     assert read_columns_csv(csv)["F_R_N"].min() < 0
+
+
+def test_preload_without_load_cases_is_refused_cleanly(tmp_path, capsys):
+    from drake_susp.suspension.loader import resolve_model_path
+    path = tmp_path / "no_cases.yaml"
+    path.write_text(resolve_model_path("five_link").read_text().split("load_cases:")[0])
+    csv = tmp_path / "out.csv"
+    motion = "sine:amplitude_mm=20:omega=5:samples=21"
+    assert main(["loads", str(path), "--motion", motion, "--csv", str(csv)]) == 2
+    err = capsys.readouterr().err
+    assert "load_cases" in err and "--preload data" in err and err.count("\n") == 1
+    assert not csv.exists() and not list(tmp_path.glob(".out.csv*"))
+    assert main(["loads", str(path), "--motion", motion, "--csv", str(csv),
+                 "--preload", "data"]) == 0
