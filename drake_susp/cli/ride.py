@@ -11,6 +11,7 @@ model for comparison) and DIR/ride.png, all together or not at all.
 Logic: drake_susp.dynamics.vehicle_ride.
 """
 
+import sys
 import math
 
 __all__ = ["add_parser", "run"]
@@ -99,6 +100,11 @@ def run(args):
     for w in m.lifted_fraction:
         if m.lifted_fraction[w] > 0:
             print(f"  {w}: off the road {100 * m.lifted_fraction[w]:.1f} % of the time")
+    if args.model == "linear" and any(f > 0 for f in m.lifted_fraction.values()):
+        # A linear tyre pulls where a real one lifts off: say so, once.
+        print("drake-susp ride: warning: the linear model's tyre force goes below zero "
+              "(a real tyre would lift off), so the log is not physical there; "
+              "rerun with --model full", file=sys.stderr)
     print(f"  {res.steps} steps, {res.wall_time_s:.3f} s wall, "
           f"{res.real_time_factor:.1f}x real time")
     return 0

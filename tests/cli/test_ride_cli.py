@@ -64,3 +64,15 @@ def test_same_seed_same_log_bytes(tmp_path):
     for m in meta:
         m.pop("wall_time_s")
     assert meta[0] == meta[1]
+
+
+@pytest.mark.parametrize("road_class", ["A", "E"])
+def test_linear_model_warns_exactly_when_its_tyre_pulls(tmp_path, capsys, road_class):
+    """The linear tyre cannot lift off: a negative logged tyre force (a tyre
+    pulling the wheel down) must come with the warning, and only then."""
+    out = tmp_path / "run"
+    assert main(["ride", "quarter_car", "--class", road_class, "--speed", "20",
+                 "--duration", "2", "--out", str(out), "--quiet", "--no-plots"]) == 0
+    pulls = bool((LoadSimulationLog(out)["tyre_force_W_N"] < 0).any())
+    assert ("would lift off" in capsys.readouterr().err) == pulls
+    assert pulls == (road_class == "E")
