@@ -24,6 +24,11 @@ def add_parser(sub):
                         "steering-rack travel at design ride height (default parallel)")
     k.add_argument("--heave", type=float, default=0.0,
                    help="axle, with --roll: axle-centre height above design [mm]")
+    k.add_argument("--solver", choices=["batched", "drake"], default="batched",
+                   help="batched: every point at once in the guided body's pose, the plant "
+                        "checking the DOF and a sample of residuals (steer sweeps, heaved "
+                        "roll and failures go to the plant route); drake: the plant's "
+                        "Newton continuation at every point (default batched)")
     k.add_argument("--csv", help="write the K&C table here")
     k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
     k.add_argument("--html", help="write a standalone Meshcat animation here")
@@ -61,11 +66,13 @@ def run(args):
         bar = ProgressBar(f"{model.spec.name} {mode}",
                           enabled=not args.quiet and len(values) > 2000)
         result = RunKinematicSweep(model, values, mode, progress=bar,
-                                   poses=args.html is not None, heave=heave)
+                                   poses=args.html is not None, heave=heave,
+                                   solver=args.solver)
         elapsed = time.perf_counter() - t0
         _write_kinematics_outputs(args, model, mode, result, tmp)
     rep = result.assembly
-    print(f"{model.spec.name}: {len(values)} points, mode {mode}, DOF {rep.mobility} "
+    print(f"{model.spec.name}: {len(values)} points, mode {mode}, solver {result.solver}, "
+          f"DOF {rep.mobility} "
           f"(declared {model.spec.mobility}), max residual {result.max_residual_m:.2e} m, "
           f"design residual {rep.design_residual_m:.2e} m, "
           f"{elapsed / len(values) * 1e3:.3f} ms/point")

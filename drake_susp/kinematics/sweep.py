@@ -20,12 +20,15 @@ from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
 
-__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
+__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES", "SOLVERS"]
 
 SWEEP_MODES = TRAVEL_MODES
 #: The parameter column of each sweep mode (default travel_mm).
 _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
+#: 'batched': the minimal-coordinate solver where it applies (else the plant
+#: route); 'drake': always the plant's Newton continuation.
+SOLVERS = ("batched", "drake")
 
 
 @dataclass
@@ -37,7 +40,11 @@ class KinematicSweepResult:
     name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
-    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``).
+    ``solver``: 'batched' (minimal coordinates, :mod:`.batched`; then
+    ``jacobian_rcond`` is that of the 6x6 minimal Jacobian and
+    ``plant_residuals_m`` maps the points the plant rechecked to their
+    residuals) or 'drake' (the plant's Newton continuation)."""
     model: str
     mode: str
     parameter: str
@@ -47,17 +54,41 @@ class KinematicSweepResult:
     max_residual_m: float
     assembly: object
     iterations: np.ndarray = field(default=None)
+    solver: str = "drake"
+    plant_residuals_m: dict = field(default=None)
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
-                      poses=True, heave=0.0):
+                      poses=True, heave=0.0, solver="batched"):
     """Sweep ``model`` (a SuspensionModel) over ``values``.
 
     ``values``: wheel travel [m] (modes parallel/opposite/single), axle
     roll phi_X [rad] (mode 'roll', at the axle-centre height ``heave`` [m]
     above design) or axle-centre heave [m] at zero roll (mode 'heave').
     Returns a :class:`KinematicSweepResult`; displacements are measured
-    from the design pose."""
+    from the design pose.
+
+    ``solver`` 'batched' (default) solves every point at once in the guided
+    body's pose (:mod:`drake_susp.kinematics.batched`, the plant checking
+    the DOF and a sample of residuals); modes or models it does not handle
+    (steer sweeps, a heaved roll sweep, parsed SDFormat models) and any
+    point it cannot converge go to the plant route, 'drake', which
+    explains failures (which link, what travel)."""
+    if solver not in SOLVERS:
+        raise ValueError(f"solver '{solver}' is not one of {SOLVERS}")
+    if solver == "batched":
+        from drake_susp.core.errors import AssemblyError
+        from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
+        if batched_applies(model, mode, heave):
+            try:
+                result = RunBatchedSweep(model, values, mode, options, poses)
+            except AssemblyError:
+                pass                     # the plant route explains (or solves) it
+            else:
+                if progress is not None:
+                    progress(len(result.columns[result.parameter]),
+                             len(result.columns[result.parameter]))
+                return result
     spec = model.spec
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":

@@ -154,8 +154,9 @@ def _generalized_forces(plant, context):
 @pytest.mark.parametrize("name,mode", CASES)
 def test_sweeps_agree(routes, name, mode):
     built, parsed = routes[name]
-    ra = RunKinematicSweep(built, TRAVEL, mode, poses=False)
-    rb = RunKinematicSweep(parsed, TRAVEL, mode, poses=False)
+    # the same solver on both routes (the parsed model always takes the plant's)
+    ra = RunKinematicSweep(built, TRAVEL, mode, poses=False, solver="drake")
+    rb = RunKinematicSweep(parsed, TRAVEL, mode, poses=False, solver="drake")
     assert ra.assembly.mobility == rb.assembly.mobility == built.spec.mobility
     assert ra.max_residual_m <= 1e-9 and rb.max_residual_m <= 1e-9
     assert set(ra.columns) == set(rb.columns)

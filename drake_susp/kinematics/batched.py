@@ -1,0 +1,748 @@
+"""Batched minimal-coordinate kinematic sweeps.
+
+The loop closures of a guided-body suspension are written in the guided
+body's pose alone (position p [m] and rotation R of the carrier or axle
+frame in world = chassis axes, 6 unknowns) and solved at every sweep point
+at once, vectorised across points:
+
+* SS rod: ``|R c + p - A| - l = 0`` (one row, metres);
+* RS arm: the same row to each of its two hinge points (the apex moves on
+  a circle);
+* SC strut: the top mount T lies on the carrier's strut axis,
+  ``(T - p - R c_0) . (R n_k) = 0`` for two carrier-fixed normals n_k of
+  the axis (two rows, metres);
+* drivers: wheel-centre height, axle-centre height or axle roll (the rows of
+  :mod:`drake_susp.kinematics.travel`).
+
+Newton steps are taken in (dp, dtheta) with R <- exp([dtheta]x) R.  The
+predictor is the design tangent for a few Chebyshev nodes (batched Newton),
+then a polynomial through the nodes for every point, then one or two
+batched Newton iterations.  Tangents dx/ds = -J^-1 dF/ds give the K&C
+gradients through the metric code of :mod:`drake_susp.kinematics.sweep`.
+
+Everything here is written with complex-safe arithmetic (no abs, norm or
+arctan2 on the unknowns), so the same solver gives exact first derivatives
+by the complex step (:mod:`drake_susp.studies.sensitivity`).
+
+The plant stays the model of record: :func:`RunBatchedSweep` takes the
+design pose from the plant's assembly (which checks the DOF), converts
+every solution to plant positions q, and recomputes the closure residual of
+a sample of points (first, last, every 50th and any flagged) with the
+plant's ``CalcPointsPositions``.
+"""
+
+from dataclasses import dataclass
+from types import SimpleNamespace
+
+import numpy as np
+
+from drake_susp.core.errors import AssemblyError, UsageError
+from drake_susp.core.geometry import frame_with_z
+from drake_susp.kinematics.travel import _drivers
+
+__all__ = ["MinimalClosure", "MinimalSweep", "SolveMinimalSweep", "RunBatchedSweep",
+           "batched_applies", "minimal_columns", "BATCHED_MODES", "DRAKE_CHECK_EVERY"]
+
+#: Modes the batched solver handles (steer and heaved roll go to the plant route).
+BATCHED_MODES = ("parallel", "opposite", "single", "roll", "heave")
+#: Every how many points the plant recomputes a residual.
+DRAKE_CHECK_EVERY = 50
+#: Chebyshev nodes of the predictor, and the point count above which it is used.
+_NODES = 11
+_NODE_MIN_POINTS = 40
+_MAX_NEWTON = 10
+_DEG = 180.0 / np.pi
+
+
+# -- complex-safe small helpers ---------------------------------------------
+def _cross(a, b, axis=-1):
+    """a x b along ``axis`` (-1 or 1; complex-safe, less overhead than np.cross)."""
+    sl = (lambda i: (..., i)) if axis == -1 else (lambda i: (slice(None), i))
+    a0, a1, a2 = a[sl(0)], a[sl(1)], a[sl(2)]
+    b0, b1, b2 = b[sl(0)], b[sl(1)], b[sl(2)]
+    shape = np.broadcast_shapes(a.shape, b.shape)
+    out = np.empty(shape, dtype=np.result_type(a, b))
+    out[sl(0)] = a1 * b2 - a2 * b1
+    out[sl(1)] = a2 * b0 - a0 * b2
+    out[sl(2)] = a0 * b1 - a1 * b0
+    return out
+
+
+def _norm(a, axis=-1):
+    return np.sqrt(np.sum(a * a, axis=axis))
+
+
+def _exp_left(dth, R):
+    """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
+    th2 = np.sum(dth * dth, axis=1)
+    small = th2.real < 1e-8
+    th = np.sqrt(np.where(small, 1.0, th2))
+    a = np.where(small, 1.0 - th2 / 6.0 + th2 * th2 / 120.0, np.sin(th) / th)
+    b = np.where(small, 0.5 - th2 / 24.0 + th2 * th2 / 720.0, (1.0 - np.cos(th)) / (th * th))
+    K = np.zeros(R.shape, dtype=np.result_type(dth, R))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -dth[:, 2], dth[:, 1], -dth[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = dth[:, 2], -dth[:, 1], dth[:, 0]
+    KR = K @ R
+    return R + a[:, None, None] * KR + b[:, None, None] * (K @ KR)
+
+
+def _orthonormal(R):
+    """Nearest-enough rotation to an interpolated R (Gram-Schmidt on columns)."""
+    x = R[:, :, 0] / _norm(R[:, :, 0])[:, None]
+    y = R[:, :, 1] - x * np.sum(x * R[:, :, 1], axis=1)[:, None]
+    y = y / _norm(y)[:, None]
+    return np.stack([x, y, _cross(x, y)], axis=2)
+
+
+def _unit(v):
+    return v / _norm(v)
+
+
+def _name_of(spec, point):
+    """The hardpoint name whose coordinates equal ``point`` (or None)."""
+    for name, p in spec.hardpoints.items():
+        if np.array_equal(p, point):
+            return name
+    return None
+
+
+class MinimalClosure:
+    """Closure rows of a guided body in its pose, from a SuspensionSpec.
+
+    ``hardpoints`` (name -> (3,) [m, ISO], may be complex) replaces the
+    spec's points, ``loaded_radius`` (side -> [m]) the wheels' radii; both
+    serve the sensitivities.  Link lengths are those of the hardpoints, or
+    ``lengths`` (link name -> [m] for SS rods) if given."""
+
+    def __init__(self, spec, mode="parallel", hardpoints=None, loaded_radius=None,
+                 lengths=None):
+        if spec.template not in ("independent", "rigid_axle"):
+            raise UsageError(f"template '{spec.template}' has no minimal form")
+        self.spec = spec
+        hp = dict(spec.hardpoints if hardpoints is None else hardpoints)
+        self.hp = hp
+        g = spec.guided
+        origin_name = _name_of(spec, g.origin)
+        self.origin = hp[origin_name] if origin_name else g.origin
+        carrier = {n: hp[n] - self.origin for n in hp}
+        stub = SimpleNamespace(guided=g.name, spec=spec, carrier_points=carrier,
+                               rack_index=0 if spec.steerable else None)
+        drivers, gains = _drivers(stub, mode)
+        self.mode = mode
+        self.gains = np.asarray(gains, float)
+        lengths = lengths or {}
+        A, C, l, self.link_of_row, steer = [], [], [], [], []
+        self.rods = {}
+        sc = None
+        for link in spec.links:
+            if link.type == "SS":
+                a, c = hp[link.chassis[0]], hp[link.guided[0]]
+                self.rods[link.name] = (len(A), link.chassis[0], link.guided[0])
+                A.append(a), C.append(c - self.origin)
+                l.append(lengths.get(link.name, _norm(c - a)))
+                steer.append(link.steer)
+                self.link_of_row.append(link.name)
+            elif link.type == "RS":
+                c = hp[link.guided[0]]
+                for h in link.chassis:
+                    A.append(hp[h]), C.append(c - self.origin), l.append(_norm(c - hp[h]))
+                    steer.append(False)
+                    self.link_of_row.append(link.name)
+            else:
+                sc = link
+        self.A = np.array(A).T                     # (3, m) chassis ends
+        self.C = np.array(C).T                     # (3, m) carrier ends, carrier frame
+        self.l = np.array(l)
+        self.steer = np.array(steer, bool)
+        self.rack = spec.rack_direction
+        self.m = len(l)
+        self.sc = None
+        if sc is not None:
+            top, lo, up = (hp[sc.chassis[0]], hp[sc.guided[0]], hp[sc.guided[1]])
+            u = _unit(up - lo)
+            hint = np.array([1.0, 0, 0]) if abs(u[0].real) < 0.9 else np.array([0, 1.0, 0])
+            n1 = _unit(hint - u * (hint @ u))
+            self.sc = (top, lo - self.origin, n1, _cross(u, n1))
+            self.link_of_row += [sc.name, sc.name]
+        self.n_closure = self.m + (2 if self.sc is not None else 0)
+        self.drivers = drivers
+        self.driver_points = []
+        for d in drivers:
+            self.driver_points.append(None if d.kind == "roll" else
+                                      (np.zeros(3) if d.point == "_origin" else carrier[d.point]))
+        self.link_of_row += [d.name for d in drivers]
+        self.n = self.n_closure + len(drivers)
+        if self.n != 6:
+            raise UsageError(f"{spec.source_file}: the minimal problem of '{spec.name}' in "
+                             f"mode '{mode}' has {self.n} rows for 6 pose unknowns")
+        self.carrier = carrier
+        self.radius = {w.side: (loaded_radius or {}).get(w.side, w.loaded_radius)
+                       for w in g.wheels}
+        self.springs = self._springs()
+        # All carrier points rotated at once: closure ends, then driver points.
+        pts = [self.C] + [np.asarray(c).reshape(3, 1) for c in self.driver_points if c is not None]
+        self._Call = np.concatenate(pts, axis=1)
+        self._design = None
+
+    # -- springs (on the carrier or on an SS rod) -------------------------
+    def _springs(self):
+        """(name, kind, chassis point, body, data) per spring/damper line;
+        data is the carrier point, or (rod row, R_WF, p_B) for a rod."""
+        out = []
+        spec, hp = self.spec, self.hp
+        kinds = []
+        for f in spec.force_elements:
+            if f.type == "torsional_spring":
+                continue
+            kind = "spring" if f.stiffness > 0 else "damper"
+            if f.body == spec.guided.name:
+                data = ("carrier", hp[f.point] - self.origin)
+            elif f.body in self.rods:
+                row, a_name, g_name = self.rods[f.body]
+                R_WF = _frame_with_z(hp[g_name] - hp[a_name])
+                data = ("rod", row, R_WF, R_WF.T @ (hp[f.point] - hp[a_name]))
+            else:
+                raise UsageError(f"{spec.source_file}: force element '{f.name}' sits on "
+                                 f"'{f.body}', which the batched solver cannot place "
+                                 "(use --solver drake)")
+            out.append((f.name, kind, hp[f.chassis], data))
+            kinds.append(kind)
+        return out
+
+    # -- residuals and Jacobians -----------------------------------------
+    def _A(self, s):
+        """Chassis ends (3, m), or (N, 3, m) when the rack moves (steer)."""
+        return self.A
+
+    def evaluate(self, p, R, targets, jacobian=True):
+        """F (N, 6) and, with ``jacobian``, dF/d(p, theta) (N, 6, 6) at the
+        poses (p (N,3), R (N,3,3)); ``targets`` (N, n_drivers)."""
+        N = p.shape[0]
+        dt = np.result_type(p, R, self.A)
+        RC = R @ self._Call                              # (N, 3, K)
+        m = self.m
+        RCc = RC[:, :, :m]
+        d = RCc + p[:, :, None] - self.A
+        n = _norm(d, axis=1)                             # (N, m)
+        F = np.empty((N, 6), dt)
+        F[:, :m] = n - self.l
+        J = np.empty((N, 6, 6), dt) if jacobian else None
+        if jacobian:
+            dh = d / n[:, None, :]
+            J[:, :m, :3] = dh.transpose(0, 2, 1)
+            J[:, :m, 3:] = _cross(RCc, dh, axis=1).transpose(0, 2, 1)
+        k = m
+        if self.sc is not None:
+            top, c0, n1, n2 = self.sc
+            Rc0 = R @ c0
+            w = top - p - Rc0
+            for nk in (n1, n2):
+                Rn = R @ nk
+                F[:, k] = np.sum(w * Rn, axis=1)
+                if jacobian:
+                    J[:, k, :3] = -Rn
+                    J[:, k, 3:] = _cross(Rn, w) - _cross(Rc0, Rn)
+                k += 1
+        j = m
+        for i, c in enumerate(self.driver_points):
+            if c is None:                                # roll = atan2(R21, R22)
+                R21, R22 = R[:, 2, 1], R[:, 2, 2]
+                F[:, k] = _atan2(R21, R22) - targets[:, i]
+                if jacobian:
+                    den = R21 * R21 + R22 * R22
+                    J[:, k, :3] = 0.0
+                    J[:, k, 3] = (R22 * R[:, 1, 1] - R21 * R[:, 1, 2]) / den
+                    J[:, k, 4] = (-R22 * R[:, 0, 1] + R21 * R[:, 0, 2]) / den
+                    J[:, k, 5] = 0.0
+            else:
+                rc = RC[:, :, j]
+                j += 1
+                F[:, k] = rc[:, 2] + p[:, 2] - targets[:, i]
+                if jacobian:
+                    J[:, k, :2] = 0.0
+                    J[:, k, 2] = 1.0
+                    J[:, k, 3], J[:, k, 4], J[:, k, 5] = rc[:, 1], -rc[:, 0], 0.0
+            k += 1
+        return F, J
+
+    def driver_values(self, p, R):
+        """Driver values (n_drivers,) at one pose."""
+        F, _ = self.evaluate(p[None], R[None], np.zeros((1, len(self.drivers))), False)
+        return F[0, self.n_closure:]
+
+    def dF_ds(self, N):
+        """dF/ds (N, 6) of the sweep parameter (targets move with the gains)."""
+        b = np.zeros((N, 6))
+        b[:, self.n_closure:] = -self.gains
+        return b
+
+    # -- solution -------------------------------------------------------
+    def newton(self, p, R, targets, tol, max_iter=_MAX_NEWTON, exact=True):
+        """Batched Newton from the guesses (p, R).  Returns (p, R, F, J,
+        Jinv, converged mask, iterations) with F and J at the returned poses.
+        Jinv is J's inverse, or (``exact`` False, after a last step below
+        1e-10 m/rad) the previous one: solve with :func:`lsolve`, which
+        refines it to the current J."""
+        F, J = self.evaluate(p, R, targets)
+        Jinv = None
+        it = 0
+        while True:
+            err = np.max(np.abs(F.real), axis=1)
+            done = np.all(err < tol) or it == max_iter
+            if Jinv is None or not done:
+                try:
+                    Jinv = np.linalg.inv(J)
+                except np.linalg.LinAlgError:
+                    return p, R, F, J, None, np.zeros(len(p), bool), it
+            if done:
+                ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
+                return p, R, F, J, Jinv, ok, it
+            dx = -(Jinv @ F[:, :, None])[:, :, 0]
+            p = p + dx[:, :3]
+            R = _exp_left(dx[:, 3:], R)
+            it += 1
+            F, J = self.evaluate(p, R, targets)
+            if exact or np.max(np.abs(dx.real)) >= 1e-10:
+                Jinv = None
+
+    def assemble(self, p0, R0, tol=1e-13):
+        """Design pose from a guess (p0, R0): Newton on the closures with the
+        drivers held at their values at the guess (the ride height kept)."""
+        t = self.driver_values(p0, R0)
+        p, R, F, _, _, ok, it = self.newton(p0[None], R0[None], t[None], tol, 30)
+        if not ok[0]:
+            raise AssemblyError(f"{self.spec.source_file}: design geometry cannot assemble "
+                                f"(closure residual {np.max(np.abs(F.real)):.3g} m)")
+        return p[0], R[0]
+
+
+def _atan2(y, x):
+    """atan2 that carries a first-order imaginary part (complex step)."""
+    if np.iscomplexobj(y) or np.iscomplexobj(x):
+        y0, x0, y1, x1 = y.real, x.real, y.imag, x.imag
+        return np.arctan2(y0, x0) + 1j * (x0 * y1 - y0 * x1) / (x0 * x0 + y0 * y0)
+    return np.arctan2(y, x)
+
+
+def _frame_with_z(z):
+    """frame_with_z for a possibly complex z (the same construction)."""
+    if not np.iscomplexobj(z):
+        return frame_with_z(z)
+    z = _unit(z)
+    hint = np.array([1.0, 0, 0]) if abs(z[0].real) < 0.9 else np.array([0, 1.0, 0])
+    x = _unit(hint - z * (hint @ z))
+    return np.column_stack([x, _cross(z, x), z])
+
+
+@dataclass
+class MinimalSweep:
+    """Solution of the minimal closure at every sweep point.
+
+    ``s`` (N,) sweep parameter [m or rad]; ``p`` (N,3) [m] and ``R`` (N,3,3)
+    the guided-body pose; ``tangent`` (N,6) d(p, theta)/ds; ``residual``
+    (N,) largest closure row [m]; ``rcond`` (N,) reciprocal 1-norm condition
+    of the 6x6 Jacobian; ``converged`` (N,) bool; ``iterations`` Newton
+    iterations of the final batched correction; ``J``, ``Jinv`` (N,6,6)
+    the Jacobian and its inverse the tangents come from."""
+    closure: MinimalClosure
+    s: np.ndarray
+    p: np.ndarray
+    R: np.ndarray
+    tangent: np.ndarray
+    residual: np.ndarray
+    rcond: np.ndarray
+    converged: np.ndarray
+    iterations: int
+    J: np.ndarray
+    Jinv: np.ndarray
+
+
+def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
+    """Solve ``closure`` at the sweep parameters ``values`` from the
+    consistent design pose (p0, R0) at parameter 0.  ``base``: driver values
+    at parameter 0 (default: those of the design pose)."""
+    s = np.asarray(values)
+    N = len(s)
+    base = closure.driver_values(p0, R0).real if base is None else base
+    base = base + 0 * p0[0]                    # carry a complex dtype
+    F0, J0 = closure.evaluate(p0[None], R0[None], base[None])
+    t0 = np.linalg.solve(J0, -closure.dF_ds(1)[:, :, None])[0, :, 0]
+    targets_of = lambda x: base[None, :] + x[:, None] * closure.gains[None, :]
+    real = not np.iscomplexobj(p0)
+    if N >= _NODE_MIN_POINTS and real:
+        lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
+        k = np.arange(_NODES)
+        nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
+        pn, Rn, _, _, _, ok, _ = closure.newton(p0 + nodes[:, None] * t0[:3],
+                                          _exp_left(nodes[:, None] * t0[3:], np.broadcast_to(
+                                              R0, (_NODES, 3, 3))), targets_of(nodes), tol)
+        if np.all(ok):
+            # Chebyshev interpolation of (p, R) through the nodes.
+            x = (2 * nodes - (lo + hi)) / (hi - lo)
+            V = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
+            coef = np.linalg.solve(V, np.concatenate([pn, Rn.reshape(_NODES, 9)], axis=1))
+            Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
+            Y = Vs @ coef
+            p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:].reshape(N, 3, 3))
+        else:
+            p_guess = R_guess = None
+    else:
+        p_guess = R_guess = None
+    if p_guess is None:
+        p_guess = p0 + s[:, None] * t0[:3]
+        R_guess = _exp_left(s[:, None] * t0[3:], np.broadcast_to(R0, (N, 3, 3)))
+    p, R, F, J, Jinv, ok, it = closure.newton(p_guess, R_guess, targets_of(s), tol,
+                                              exact=not real)
+    if Jinv is None:
+        raise AssemblyError("singular minimal Jacobian in the batched sweep")
+    tangent = lsolve(J, Jinv, -closure.dF_ds(N))
+    rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
+    residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
+    return MinimalSweep(closure, s, p, R, tangent, residual, rcond, ok, it, J, Jinv)
+
+
+def lsolve(J, Jinv, b):
+    """Solve J x = b (b (N,6)) with an inverse of J or of a Jacobian a
+    step below 1e-10 away, refined once (its error is then squared)."""
+    x = (Jinv @ b[:, :, None])[:, :, 0]
+    return x + (Jinv @ (b - (J @ x[:, :, None])[:, :, 0])[:, :, None])[:, :, 0]
+
+
+def _norm1(M):
+    """1-norm of each matrix of a stack."""
+    return np.max(np.sum(np.abs(M.real), axis=1), axis=1)
+
+
+# -- raw vectors for the K&C columns -----------------------------------------
+def minimal_raw(sol):
+    """The per-point vectors that sweep._corner_columns / _axle_columns take
+    (the same keys as the plant route's probe), from a MinimalSweep."""
+    c = sol.closure
+    spec = c.spec
+    R, p, tg = sol.R, sol.p, sol.tangent
+    v, omega = tg[:, :3], tg[:, 3:]
+    raw = {"R": R, "origin": p, "omega": omega, "residual": sol.residual,
+           "rcond": sol.rcond}
+
+    def carrier_point(c_B, rate=(v, omega)):
+        x = R @ c_B
+        return x + p, rate[0] + _cross(rate[1], x)
+
+    gb = spec.guided
+    for w in gb.wheels:
+        raw[f"W_{w.side}"], raw[f"vW_{w.side}"] = carrier_point(c.carrier[w.center_point])
+    if gb.kingpin:
+        for key, name in zip("LU", gb.kingpin):
+            if _on_carrier(spec, name):
+                raw[key], raw[f"v{key}"] = carrier_point(c.carrier[name])
+            else:
+                raw[key] = np.broadcast_to(c.hp[name], p.shape)
+                raw[f"v{key}"] = np.zeros_like(p)
+    if gb.track_alteration_point:
+        raw["track_point"] = carrier_point(c.carrier[gb.track_alteration_point])[0]
+    for name, kind, anchor, data in c.springs:
+        length, row = spring_rows(sol, name)
+        raw[f"len_{name}"] = length
+        raw[f"rate_{name}"] = np.sum(row * tg, axis=1)
+    if spec.steerable and not gb.kingpin and spec.template == "independent":
+        raw["omega_steer"], raw["vW_steer"] = _steer_twist(sol)
+    return raw
+
+
+def _on_carrier(spec, name):
+    names = {w.center_point for w in spec.guided.wheels}
+    for link in spec.links:
+        names.update(link.guided)
+    names.update(f.point for f in spec.force_elements if f.body == spec.guided.name)
+    if spec.guided.track_alteration_point:
+        names.add(spec.guided.track_alteration_point)
+    return name in names or name == spec.guided.kingpin[0]
+
+
+def spring_point(sol, data):
+    """A spring's moving end S (N,3) [m], the guided-body point x = R c it
+    follows (N,3, relative to the body origin) and D = dS/dG (N,3,3), the
+    map from that point's velocity to S's (identity on the carrier; through
+    the universal joint of an SS rod)."""
+    R, p = sol.R, sol.p
+    if data[0] == "carrier":
+        x = R @ data[1]
+        return x + p, x, None
+    _, row, R_WF, p_B = data
+    c = sol.closure
+    A = c.A[:, row]
+    x = R @ c.C[:, row]
+    d = x + p - A
+    L = _norm(d)[:, None]
+    u = d / L
+    # du/dG (N,3,3) = (I - u u^T)/L, then in the joint's F frame
+    du = (np.eye(3) - u[:, :, None] * u[:, None, :]) / L[:, :, None]
+    uF, duF = u @ R_WF, R_WF.T @ du
+    # universal joint R_FB = Rx(a) Ry(b) with R_FB e_z = uF (rod spin removed)
+    sb, dsb = uF[:, 0], duF[:, 0]
+    cb = np.sqrt(1.0 - sb * sb)
+    dcb = -sb[:, None] * dsb / cb[:, None]
+    sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
+    cb_, ub, uc = cb[:, None], uF[:, 1, None], uF[:, 2, None]
+    dsa = (-duF[:, 1] * cb_ + ub * dcb) / (cb_ * cb_)
+    dca = (duF[:, 2] * cb_ - uc * dcb) / (cb_ * cb_)
+    M = _rx_ry(sa, ca, sb, cb)
+    sa_, ca_, sb_ = sa[:, None], ca[:, None], sb[:, None]
+    x0, y0, z0 = p_B
+    # d(M p_B)/dG, row by row of M = [[cb,0,sb],[sa sb,ca,-sa cb],[-ca sb,sa,ca cb]]
+    dMp = np.stack([dcb * x0 + dsb * z0,
+                    (dsa * sb_ + sa_ * dsb) * x0 + dca * y0 - (dsa * cb_ + sa_ * dcb) * z0,
+                    -(dca * sb_ + ca_ * dsb) * x0 + dsa * y0 + (dca * cb_ + ca_ * dcb) * z0],
+                   axis=1)
+    S = A + (M @ p_B) @ R_WF.T
+    return S, x, R_WF @ dMp
+
+
+def spring_rows(sol, name):
+    """Length [m] of spring ``name``'s line and its gradient with respect
+    to the twist (v, omega) of the guided body: (length (N,), row (N,6));
+    computed once per solution."""
+    cache = sol.__dict__.setdefault("_springs", {})
+    if name not in cache:
+        _, kind, anchor, data = next(sp for sp in sol.closure.springs if sp[0] == name)
+        S, x, D = spring_point(sol, data)
+        u = S - anchor
+        length = _norm(u)
+        uh = u / length[:, None]
+        g = uh if D is None else (uh[:, None, :] @ D)[:, 0]        # D^T u
+        cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
+    return cache[name]
+
+
+def _rx_ry(sa, ca, sb, cb):
+    z = 0 * sa
+    return np.stack([np.stack([cb, z, sb], 1), np.stack([sa * sb, ca, -sa * cb], 1),
+                     np.stack([-ca * sb, sa, ca * cb], 1)], 1)
+
+
+def _steer_twist(sol):
+    """Carrier twist per unit rack travel with the first spring's length
+    held (the travel row replaced by it, Sherman-Morrison on J^-1), or the
+    wheel travel held if there is no spring."""
+    c = sol.closure
+    N = len(sol.s)
+    b = np.zeros((N, 6), dtype=sol.p.dtype)
+    # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
+    d = sol.R @ c.C + sol.p[:, :, None] - c.A
+    dh = d / _norm(d, axis=1)[:, None, :]
+    b[:, :c.m] = np.where(c.steer, c.rack @ dh, 0.0)
+    Jinv = sol.Jinv
+    t = lsolve(sol.J, Jinv, b)
+    spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
+    if spring is not None:
+        i = c.n_closure                                   # the travel row
+        _, row = spring_rows(sol, spring[0])
+        cvec = row - sol.J[:, i]
+        e = np.zeros((N, 6))
+        e[:, i] = 1.0
+        w = lsolve(sol.J, Jinv, e)
+        t = t - w * (np.sum(cvec * t, axis=1) / (1.0 + np.sum(cvec * w, axis=1)))[:, None]
+    v, omega = t[:, :3], t[:, 3:]
+    wl = c.spec.guided.wheels[0]
+    x = sol.R @ c.carrier[wl.center_point]
+    return omega, v + _cross(omega, x)
+
+
+def minimal_columns(sol):
+    """K&C columns of a MinimalSweep whose first point is the design pose
+    (parameter 0), through the plant route's column code."""
+    from drake_susp.kinematics import sweep as ks
+    c = sol.closure
+    raw = minimal_raw(sol)
+    springs = [(name, "ground", anchor, None, None, kind) for name, kind, anchor, _ in c.springs]
+    spec = c.spec
+    if spec.template == "rigid_axle":
+        return ks._axle_columns(raw, spec.guided.wheels)
+    wheels = tuple(type(w)(w.side, w.sigma, w.center_point, w.center, w.spin_axis,
+                           c.radius[w.side]) for w in spec.guided.wheels)
+    view = SimpleNamespace(guided=SimpleNamespace(wheels=wheels, kingpin=spec.guided.kingpin,
+                                                  name=spec.guided.name),
+                           point=lambda n: c.hp[n])
+    return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False)
+
+
+# -- the plant route's bookkeeping: q, sampled residuals ----------------------
+class _PlantMap:
+    """Plant positions q from guided-body poses, per joint of the topology."""
+
+    def __init__(self, model):
+        from drake_susp.suspension.topology import MakeTopology
+        self.model = model
+        plant = model.plant
+        top = MakeTopology(model.spec)
+        self.top = top
+        self.joints = []
+        for j in top.joints:
+            if j.kind == "weld":
+                continue
+            J = plant.GetJointByName(j.name)
+            self.joints.append((j, J.position_start()))
+        self.guided = top.body(top.guided)
+
+    def q(self, sol, q_rack=0.0):
+        """(N, nq) plant positions for a MinimalSweep (rack at ``q_rack``)."""
+        p, R = sol.p.real, sol.R.real
+        N = len(p)
+        c = sol.closure
+        q = np.zeros((N, self.model.plant.num_positions()))
+        hp = self.model.spec.hardpoints
+        origin = c.origin.real
+        for j, i0 in self.joints:
+            if j.kind == "rpy_floating":
+                from drake_susp.kinematics.metrics import rpy_from_rotation
+                rx, ry, rz = rpy_from_rotation(R)
+                q[:, i0:i0 + 3] = np.column_stack([rx, ry, rz])
+                q[:, i0 + 3:i0 + 6] = p - j.X_PF[:3, 3]
+            elif j.kind == "prismatic" and j.child == "steering_rack":
+                q[:, i0] = q_rack
+            elif j.kind == "universal" and j.child in c.rods:
+                row = c.rods[j.child][0]
+                G = (R @ c.C[:, row].real) + p
+                u = G - c.A[:, row].real
+                # the rack (locked at 0) is world-aligned, so X_PF is X_WF either way
+                uF = (u / np.linalg.norm(u, axis=1)[:, None]) @ j.X_PF[:3, :3]
+                q[:, i0] = np.arctan2(-uF[:, 1], uF[:, 2])
+                q[:, i0 + 1] = np.arcsin(np.clip(uF[:, 0], -1, 1))
+            elif j.kind == "revolute" and j.parent == "ground":      # RS arm
+                link = next(l for l in self.model.spec.links if l.name == j.child)
+                G = (R @ (hp[link.guided[0]] - origin)) + p
+                a = (G - j.X_PF[:3, 3]) @ j.X_PF[:3, :3]
+                q[:, i0] = np.arctan2(-a[:, 1], a[:, 2])
+            elif j.kind == "universal":                              # SC top mount
+                self._strut(j, i0, q, p, R)
+        return q
+
+    def _strut(self, j, i0, q, p, R):
+        top = self.top
+        rev = next(x for x, _ in self.joints if x.kind == "revolute" and x.parent == j.child)
+        pri = next(x for x, _ in self.joints if x.kind == "prismatic" and x.child == top.guided)
+        i_rev = next(i for x, i in self.joints if x is rev)
+        i_pri = next(i for x, i in self.joints if x is pri)
+        R_WF = j.X_PF[:3, :3]
+        X_CM = pri.X_CM
+        R_WM = R @ X_CM[:3, :3]
+        u = R_WM[:, :, 2] @ R_WF                      # strut axis in F
+        a = np.arctan2(-u[:, 1], u[:, 2])
+        b = np.arcsin(np.clip(u[:, 0], -1, 1))
+        q[:, i0], q[:, i0 + 1] = a, b
+        ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+        R_FS = _rx_ry(sa, ca, sb, cb)
+        R_SM = np.einsum("nji,jk,nkl->nil", R_FS, R_WF.T, R_WM)   # = Rz(gamma)
+        q[:, i_rev] = np.arctan2(R_SM[:, 1, 0], R_SM[:, 0, 0])
+        p_M = p + R @ X_CM[:3, 3]
+        q[:, i_pri] = np.sum((p_M - j.X_PF[:3, 3]) * R_WM[:, :, 2], axis=1)
+
+
+_PLANT_MAPS = {}
+
+
+def _plant_map(model):
+    key = id(model)
+    pm = _PLANT_MAPS.get(key)
+    if pm is None or pm.model is not model:
+        pm = _PLANT_MAPS[key] = _PlantMap(model)
+    return pm
+
+
+def design_pose(model, options):
+    """The plant's assembled design pose (DOF checked) as (p, R, q0) of the
+    guided body."""
+    q0, report = model.Assemble(options)
+    plant, ctx = model.plant, model.context
+    plant.SetPositions(ctx, q0)
+    X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
+    return X[:3, 3].copy(), X[:3, :3].copy(), q0, report
+
+
+def check_with_plant(model, q, flagged, every=DRAKE_CHECK_EVERY):
+    """Closure residual [m] recomputed by the plant at the sample points
+    (first, last, every ``every``-th, flagged).  Returns {index: residual}."""
+    closure = _plant_closure(model)
+    idx = sorted(set(range(0, len(q), every)) | {len(q) - 1} | set(np.flatnonzero(flagged)))
+    out = {}
+    nc = closure.n_constraints
+    for i in idx:
+        closure.set_positions(q[i])
+        r, _ = closure.evaluate(jacobians=False)
+        out[int(i)] = float(np.max(np.abs(r[:nc])))
+    return out
+
+
+_CLOSURES = {}
+
+
+def _plant_closure(model):
+    c = _CLOSURES.get(id(model))
+    if c is None or c[0] is not model:
+        c = _CLOSURES[id(model)] = (model, model.MakeClosure([]))
+    return c[1]
+
+
+_PROBLEMS = {}
+
+
+def _problem(model, mode):
+    key = (id(model), mode)
+    c = _PROBLEMS.get(key)
+    if c is None or c[0] is not model:
+        c = _PROBLEMS[key] = (model, MinimalClosure(model.spec, mode))
+    return c[1]
+
+
+def batched_applies(model, mode, heave=0.0):
+    """Whether the batched solver handles this model and mode: builder-route
+    models, modes in BATCHED_MODES at the design ride height, springs on
+    the guided body or on SS rods."""
+    if model.route != "builder" or mode not in BATCHED_MODES or heave:
+        return False
+    spec = model.spec
+    rods = {l.name for l in spec.links if l.type == "SS"}
+    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in rods
+               for f in spec.force_elements)
+
+
+def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
+    """A kinematic sweep by the batched minimal solver, in the form of
+    :func:`~drake_susp.kinematics.sweep.RunKinematicSweep`.
+
+    Raises UsageError for a mode it does not handle, AssemblyError where a
+    point does not converge or the plant's recomputed residual disagrees
+    (the caller falls back to the plant route for the explanation)."""
+    from drake_susp.kinematics.position import SolveOptions
+    from drake_susp.kinematics.sweep import KinematicSweepResult, _PARAMETER, _Probe
+    options = options or SolveOptions()
+    if mode not in BATCHED_MODES:
+        raise UsageError(f"the batched solver does not handle mode '{mode}'")
+    closure = _problem(model, mode)
+    p0, R0, q0, report = design_pose(model, options)
+    values = np.asarray(values, float)
+    if not np.all(np.isfinite(values)):
+        raise ValueError("sweep values must be finite numbers")
+    s = np.concatenate([[0.0], values])
+    sol = SolveMinimalSweep(closure, s, p0, R0, options.tolerance)
+    flagged = ~sol.converged | (sol.rcond < options.singular_rcond)
+    if np.any(flagged[1:]):
+        i = int(np.flatnonzero(flagged)[0])
+        raise AssemblyError(f"batched solve did not converge at parameter {s[i]:g}",
+                            travel=s[i])
+    cols = minimal_columns(sol)
+    scale = _DEG if mode == "roll" else 1e3
+    parameter = _PARAMETER.get(mode, "travel_mm")
+    columns = {parameter: values * scale}
+    columns.update({k: v[1:] for k, v in cols.items() if k not in columns})
+    columns["residual_m"] = sol.residual[1:]
+    q = _plant_map(model).q(sol)[1:]
+    checked = check_with_plant(model, q, flagged[1:])
+    worst = max(checked.values())
+    if worst > 1e3 * options.tolerance:
+        raise AssemblyError(f"the plant's residual {worst:.3g} m at a batched point "
+                            "disagrees with the minimal closure", residual=worst)
+    body_poses = _Probe.body_poses(SimpleNamespace(model=model), q) if poses else {}
+    return KinematicSweepResult(model.spec.name, mode, parameter, columns, q, body_poses,
+                                float(np.max(sol.residual[1:])), report,
+                                np.full(len(values), sol.iterations), "batched", checked)
