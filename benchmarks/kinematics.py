@@ -1,6 +1,8 @@
-"""Kinematic-sweep benchmark: Drake sweep speed per point, and the speed
-ratio against the five-link seed's own method (benchmarks/lamat_baseline.py)
-run in the same process.  A report: the exit status is 0 regardless; the
+"""Kinematic-sweep benchmark: Drake sweep speed per point, the speed
+ratio against the five-link seed's own method (benchmarks/lamat_baseline.py),
+and the batched minimal-coordinate solver against Exudyn (a load-stepped
+SolveStatic on the same five-rod geometry, benchmarks/exudyn_five_link.py;
+the ``[bench]`` extra), all run in the same process.  A report: the exit status is 0 regardless; the
 last line is "ALL TARGETS MET" or "TARGETS MISSED: ...".
 
     python benchmarks/kinematics.py
@@ -27,6 +29,12 @@ from drake_susp.kinematics.sweep import RunKinematicSweep          # noqa: E402
 TARGET_MS = 0.2
 #: Minimum speed-up of the Drake five_link sweep over the seed's method.
 TARGET_RATIO = 20.0
+#: Batched solver: ms per point at 1001 points, and speed-ups over Exudyn.
+TARGET_BATCHED_MS = 0.005
+TARGET_EXUDYN_1001 = 5.0
+TARGET_EXUDYN_101 = 2.5
+#: Model build from a data file [ms].
+TARGET_BUILD_MS = 2.0
 TRAVEL_MM = 80.0
 ROLL_DEG = 6.676
 
@@ -81,7 +89,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--points", type=int, default=1001)
+    ap.add_argument("--only-batched", action="store_true",
+                    help="only the batched-versus-Exudyn section and the build times")
     args = ap.parse_args(argv)
+    if args.only_batched:
+        missed = []
+        _batched_vs_exudyn(args.repeats, missed)
+        _build_times(args.repeats, missed)
+        print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
+        return 0
     n, reps = args.points, args.repeats
     print(f"Kinematic sweep benchmark: {n} points, best of {reps} and median, "
           f"after one warm-up run; drake_susp RunKinematicSweep(..., poses=False)")
@@ -182,10 +198,104 @@ def main(argv=None):
         print(f"  {name:<25} wheel centre {d['wheel_centre_m']:.1e} m, carrier rotation "
               f"{d['rotation_rad']:.1e} rad, camber {d['camber_deg']:.1e} deg, "
               f"toe {d['toe_deg']:.1e} deg (baseline |d-l| {b.max_closure_error_m:.1e} m)")
+    _batched_vs_exudyn(reps, missed)
+    _build_times(reps, missed)
     print()
     print(f"end:   {_load()}")
     print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
     return 0
+
+
+def _best_interleaved(fns, reps):
+    """Best wall time [s] of each function over ``reps`` interleaved rounds
+    (after one warm-up each), so all see the same machine state."""
+    for f in fns:
+        f()
+    best = [np.inf] * len(fns)
+    for _ in range(reps):
+        for i, f in enumerate(fns):
+            t0 = time.perf_counter()
+            f()
+            best[i] = min(best[i], time.perf_counter() - t0)
+    return best
+
+
+def _batched_vs_exudyn(reps, missed):
+    """The batched solver against Exudyn on five_link, 1001 and 101 points."""
+    print()
+    print("Batched minimal-coordinate solver vs Exudyn (five_link, load-stepped SolveStatic, "
+          "same five-rod geometry, same run)")
+    try:
+        from benchmarks.exudyn_five_link import ExudynFiveLink
+        import exudyn
+    except ImportError as exc:
+        print(f"  Exudyn unavailable ({exc}); install the [bench] extra")
+        missed.append("Exudyn not measured")
+        return
+    model = MakeSuspensionModel("five_link")
+    ex = ExudynFiveLink(model.spec)
+    print(f"  Exudyn {exudyn.__version__}; drake_susp RunKinematicSweep(solver='batched', "
+          "poses=False), K&C columns and the plant's sampled residual check included; "
+          f"best of {max(reps, 10)} interleaved runs")
+    print(f"  {'points':>6}{'batched ms/pt':>15}{'drake ms/pt':>13}{'Exudyn ms/pt':>14}"
+          f"{'Exudyn/batched':>16}{'target':>8}{'':>6}{'|dp| m':>10}{'|dR|':>10}")
+    for n, target in ((1001, TARGET_EXUDYN_1001), (101, TARGET_EXUDYN_101)):
+        travel = np.linspace(-TRAVEL_MM, TRAVEL_MM, n) * 1e-3
+        tb, td, te = _best_interleaved(
+            [lambda: RunKinematicSweep(model, travel, poses=False, solver="batched"),
+             lambda: RunKinematicSweep(model, travel, poses=False, solver="drake"),
+             lambda: ex.Sweep(travel)], max(reps, 10))
+        res = RunKinematicSweep(model, travel, poses=True, solver="batched")
+        X = res.body_poses[model.guided]
+        e = ex.Sweep(travel)
+        dp = float(np.max(np.abs(X[:, :3, 3] - e.p)))
+        dR = float(np.max(np.abs(X[:, :3, :3] - e.R)))
+        ratio = te / tb
+        ok = ratio >= target and dp < 1e-9
+        if n == 1001 and tb / n * 1e3 > TARGET_BATCHED_MS:
+            ok = False
+            missed.append(f"batched 1001 points {tb / n * 1e3:.4f} ms/pt > {TARGET_BATCHED_MS}")
+        if ratio < target:
+            missed.append(f"{n} points {ratio:.2f}x Exudyn < {target:g}x")
+        print(f"  {n:>6}{tb / n * 1e3:>15.4f}{td / n * 1e3:>13.4f}{te / n * 1e3:>14.4f}"
+              f"{ratio:>15.2f}x{target:>7.1f}x{'PASS' if ok else 'FAIL':>6}{dp:>10.1e}{dR:>10.1e}")
+    print(f"  (target at 1001 points also <= {TARGET_BATCHED_MS} ms/pt; |dp|, |dR|: largest "
+          "difference of the carrier position [m] and rotation-matrix entries from Exudyn's)")
+
+
+def _build_times(reps, missed):
+    """Model build from a data file: full (YAML + plant), and a variant of
+    a parsed base file (hardpoints moved in memory)."""
+    import yaml
+    from drake_susp.kinematics.batched import MinimalClosure
+    from drake_susp.suspension.loader import load_suspension, resolve_model_path
+    from drake_susp.studies.variants import VariantSpec, parse_variable
+    spec = load_suspension("five_link")
+    path = resolve_model_path("five_link")
+    var = [parse_variable(spec, "upper_front_chassis.x"), parse_variable(spec, "tierod_chassis.z")]
+    delta = np.array([1e-3, -2e-3])
+    k = max(reps, 20)
+    full, parse, fast_yaml, variant, minimal = _best_interleaved(
+        [lambda: MakeSuspensionModel("five_link"),
+         lambda: load_suspension("five_link"),
+         lambda: yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)),
+         lambda: MakeSuspensionModel(VariantSpec(spec, var, delta)),
+         lambda: MinimalClosure(VariantSpec(spec, var, delta))], k)
+    print()
+    print(f"Model build from a data file (five_link, best of {k}):")
+    print(f"  load_suspension + MakeSuspensionModel (YAML parse + plant)  {full * 1e3:7.3f} ms")
+    print(f"    of which load_suspension                                 {parse * 1e3:7.3f} ms"
+          f"  (the YAML text alone with the C parser: {fast_yaml * 1e3:.3f} ms)")
+    ok = variant * 1e3 <= TARGET_BUILD_MS
+    print(f"  variant of the parsed file + MakeSuspensionModel (plant)    {variant * 1e3:7.3f} ms"
+          f"   target <= {TARGET_BUILD_MS:g} ms  {'PASS' if ok else 'FAIL'}")
+    print(f"  variant + batched closure only (no plant; DOE, optimiser)   {minimal * 1e3:7.3f} ms")
+    if not ok:
+        missed.append(f"variant build {variant * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms")
+    if full * 1e3 > TARGET_BUILD_MS:
+        print(f"  note: the cold build from the file is {full * 1e3:.2f} ms > "
+              f"{TARGET_BUILD_MS:g} ms; the pure-Python YAML parse dominates (branch 'loader' "
+              "switches to the C parser)")
 
 
 if __name__ == "__main__":

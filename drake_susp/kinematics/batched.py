@@ -74,14 +74,19 @@ def _norm(a, axis=-1):
 
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
-    th2 = np.sum(dth * dth, axis=1)
-    small = th2.real < 1e-8
-    th = np.sqrt(np.where(small, 1.0, th2))
-    a = np.where(small, 1.0 - th2 / 6.0 + th2 * th2 / 120.0, np.sin(th) / th)
-    b = np.where(small, 0.5 - th2 / 24.0 + th2 * th2 / 720.0, (1.0 - np.cos(th)) / (th * th))
-    K = np.zeros(R.shape, dtype=np.result_type(dth, R))
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -dth[:, 2], dth[:, 1], -dth[:, 0]
-    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = dth[:, 2], -dth[:, 1], dth[:, 0]
+    th2 = (dth * dth).sum(axis=1)
+    if th2.real.max() < 2.5e-3:
+        # |dth| < 0.05: the series to th^6 is exact to 1e-16
+        a = 1.0 - th2 * (1 / 6 - th2 * (1 / 120 - th2 / 5040))
+        b = 0.5 - th2 * (1 / 24 - th2 * (1 / 720 - th2 / 40320))
+    else:
+        small = th2.real < 1e-8
+        th = np.sqrt(np.where(small, 1.0, th2))
+        a = np.where(small, 1.0 - th2 / 6.0, np.sin(th) / th)
+        b = np.where(small, 0.5 - th2 / 24.0, (1.0 - np.cos(th)) / (th * th))
+    x, y, z = dth[:, 0], dth[:, 1], dth[:, 2]
+    zero = np.zeros_like(x)
+    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=1).reshape(-1, 3, 3)
     KR = K @ R
     return R + a[:, None, None] * KR + b[:, None, None] * (K @ KR)
 
@@ -287,8 +292,8 @@ class MinimalClosure:
         Jinv = None
         it = 0
         while True:
-            err = np.max(np.abs(F.real), axis=1)
-            done = np.all(err < tol) or it == max_iter
+            err = np.abs(F.real).max(axis=1)
+            done = err.max() < tol or it == max_iter
             if Jinv is None or not done:
                 try:
                     Jinv = np.linalg.inv(J)
@@ -360,22 +365,25 @@ class MinimalSweep:
 def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     """Solve ``closure`` at the sweep parameters ``values`` from the
     consistent design pose (p0, R0) at parameter 0.  ``base``: driver values
-    at parameter 0 (default: those of the design pose)."""
+    at parameter 0 (default: those of the design pose).
+
+    Predictor: the second-order Taylor curve at the design pose (tangent,
+    and its rate from a central second difference of F along the tangent);
+    for many points, first a batched Newton at Chebyshev nodes spanning the
+    sweep, then their polynomial interpolant.  Corrector: batched Newton."""
     s = np.asarray(values)
     N = len(s)
     base = closure.driver_values(p0, R0).real if base is None else base
     base = base + 0 * p0[0]                    # carry a complex dtype
-    F0, J0 = closure.evaluate(p0[None], R0[None], base[None])
-    t0 = np.linalg.solve(J0, -closure.dF_ds(1)[:, :, None])[0, :, 0]
     targets_of = lambda x: base[None, :] + x[:, None] * closure.gains[None, :]
     real = not np.iscomplexobj(p0)
+    taylor = _taylor(closure, p0, R0, targets_of)
+    p_guess = None
     if N >= _NODE_MIN_POINTS and real:
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
         k = np.arange(_NODES)
         nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
-        pn, Rn, _, _, _, ok, _ = closure.newton(p0 + nodes[:, None] * t0[:3],
-                                          _exp_left(nodes[:, None] * t0[3:], np.broadcast_to(
-                                              R0, (_NODES, 3, 3))), targets_of(nodes), tol)
+        pn, Rn, _, _, _, ok, _ = closure.newton(*taylor(nodes), targets_of(nodes), tol)
         if np.all(ok):
             # Chebyshev interpolation of (p, R) through the nodes.
             x = (2 * nodes - (lo + hi)) / (hi - lo)
@@ -384,13 +392,8 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
             Y = Vs @ coef
             p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:].reshape(N, 3, 3))
-        else:
-            p_guess = R_guess = None
-    else:
-        p_guess = R_guess = None
     if p_guess is None:
-        p_guess = p0 + s[:, None] * t0[:3]
-        R_guess = _exp_left(s[:, None] * t0[3:], np.broadcast_to(R0, (N, 3, 3)))
+        p_guess, R_guess = taylor(s)
     p, R, F, J, Jinv, ok, it = closure.newton(p_guess, R_guess, targets_of(s), tol,
                                               exact=not real)
     if Jinv is None:
@@ -399,6 +402,26 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
     residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
     return MinimalSweep(closure, s, p, R, tangent, residual, rcond, ok, it, J, Jinv)
+
+
+def _taylor(closure, p0, R0, targets_of, eps=1e-3):
+    """The second-order predictor s -> (p, R) at the design pose."""
+    z = np.zeros(1, dtype=p0.dtype)
+    F0, J0 = closure.evaluate(p0[None], R0[None], targets_of(z))
+    t = np.linalg.solve(J0[0], -closure.dF_ds(1)[0])
+    if np.iscomplexobj(p0):
+        a = np.zeros(6)
+    else:
+        e = np.array([eps, -eps])
+        Fe, _ = closure.evaluate(p0 + e[:, None] * t[:3], _exp_left(
+            e[:, None] * t[3:], np.broadcast_to(R0, (2, 3, 3))), targets_of(e), False)
+        a = -np.linalg.solve(J0[0], (Fe[0] + Fe[1] - 2 * F0[0]) / eps ** 2)
+
+    def at(s):
+        s1, s2 = s[:, None], 0.5 * s[:, None] ** 2
+        return (p0 + s1 * t[:3] + s2 * a[:3],
+                _exp_left(s1 * t[3:] + s2 * a[3:], np.broadcast_to(R0, (len(s), 3, 3))))
+    return at
 
 
 def lsolve(J, Jinv, b):
@@ -459,58 +482,51 @@ def _on_carrier(spec, name):
     return name in names or name == spec.guided.kingpin[0]
 
 
-def spring_point(sol, data):
-    """A spring's moving end S (N,3) [m], the guided-body point x = R c it
-    follows (N,3, relative to the body origin) and D = dS/dG (N,3,3), the
-    map from that point's velocity to S's (identity on the carrier; through
-    the universal joint of an SS rod)."""
-    R, p = sol.R, sol.p
-    if data[0] == "carrier":
-        x = R @ data[1]
-        return x + p, x, None
-    _, row, R_WF, p_B = data
-    c = sol.closure
-    A = c.A[:, row]
-    x = R @ c.C[:, row]
-    d = x + p - A
-    L = _norm(d)[:, None]
-    u = d / L
-    # du/dG (N,3,3) = (I - u u^T)/L, then in the joint's F frame
-    du = (np.eye(3) - u[:, :, None] * u[:, None, :]) / L[:, :, None]
-    uF, duF = u @ R_WF, R_WF.T @ du
-    # universal joint R_FB = Rx(a) Ry(b) with R_FB e_z = uF (rod spin removed)
-    sb, dsb = uF[:, 0], duF[:, 0]
-    cb = np.sqrt(1.0 - sb * sb)
-    dcb = -sb[:, None] * dsb / cb[:, None]
-    sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
-    cb_, ub, uc = cb[:, None], uF[:, 1, None], uF[:, 2, None]
-    dsa = (-duF[:, 1] * cb_ + ub * dcb) / (cb_ * cb_)
-    dca = (duF[:, 2] * cb_ - uc * dcb) / (cb_ * cb_)
-    M = _rx_ry(sa, ca, sb, cb)
-    sa_, ca_, sb_ = sa[:, None], ca[:, None], sb[:, None]
-    x0, y0, z0 = p_B
-    # d(M p_B)/dG, row by row of M = [[cb,0,sb],[sa sb,ca,-sa cb],[-ca sb,sa,ca cb]]
-    dMp = np.stack([dcb * x0 + dsb * z0,
-                    (dsa * sb_ + sa_ * dsb) * x0 + dca * y0 - (dsa * cb_ + sa_ * dcb) * z0,
-                    -(dca * sb_ + ca_ * dsb) * x0 + dsa * y0 + (dca * cb_ + ca_ * dcb) * z0],
-                   axis=1)
-    S = A + (M @ p_B) @ R_WF.T
-    return S, x, R_WF @ dMp
-
-
 def spring_rows(sol, name):
     """Length [m] of spring ``name``'s line and its gradient with respect
     to the twist (v, omega) of the guided body: (length (N,), row (N,6));
-    computed once per solution."""
+    computed once per solution.
+
+    A spring end on an SS rod turns with the rod, whose universal joint at
+    the chassis removes its spin: R_WB = R_WF Rx(a) Ry(b) with the rod axis
+    uF = R_WF^T u = (sin b, -sin a cos b, cos a cos b), so the rod's angular
+    velocity in F is e_x da + (0, cos a, sin a) db with db = duF_x / cos b,
+    da = (uF_y duF_z - uF_z duF_y) / cos^2 b."""
     cache = sol.__dict__.setdefault("_springs", {})
-    if name not in cache:
-        _, kind, anchor, data = next(sp for sp in sol.closure.springs if sp[0] == name)
-        S, x, D = spring_point(sol, data)
-        u = S - anchor
+    if name in cache:
+        return cache[name]
+    _, kind, anchor, data = next(sp for sp in sol.closure.springs if sp[0] == name)
+    R, p = sol.R, sol.p
+    if data[0] == "carrier":
+        x = R @ data[1]
+        u = x + p - anchor
         length = _norm(u)
-        uh = u / length[:, None]
-        g = uh if D is None else (uh[:, None, :] @ D)[:, 0]        # D^T u
-        cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
+        g = u / length[:, None]
+    else:
+        _, row, R_WF, p_B = data
+        c = sol.closure
+        A = c.A[:, row]
+        x = R @ c.C[:, row]
+        d = x + p - A
+        L = _norm(d)
+        ur = d / L[:, None]
+        uF = ur @ R_WF
+        sb = uF[:, 0]
+        cb2 = 1.0 - sb * sb
+        cb = np.sqrt(cb2)
+        sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
+        x0, y0, z0 = p_B
+        MpB = np.stack([cb * x0 + sb * z0, sa * sb * x0 + ca * y0 - sa * cb * z0,
+                        -ca * sb * x0 + sa * y0 + ca * cb * z0], axis=1)
+        r = MpB @ R_WF.T                                   # S - A
+        u = A + r - anchor
+        length = _norm(u)
+        y = _cross(r, u / length[:, None]) @ R_WF          # (r x u_hat) in F
+        m_y = ca * y[:, 1] + sa * y[:, 2]
+        z = np.stack([m_y / cb, -uF[:, 2] * y[:, 0] / cb2, uF[:, 1] * y[:, 0] / cb2], axis=1)
+        z = z @ R_WF.T
+        g = (z - ur * np.sum(ur * z, axis=1)[:, None]) / L[:, None]
+    cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
     return cache[name]
 
 
