@@ -383,19 +383,24 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
         k = np.arange(_NODES)
         nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
-        pn, Rn, _, _, _, ok, _ = closure.newton(*taylor(nodes), targets_of(nodes), tol)
+        pn, Rn, _, _, Jn, ok, _ = closure.newton(*taylor(nodes), targets_of(nodes), tol)
         if np.all(ok):
-            # Chebyshev interpolation of (p, R) through the nodes.
+            # Chebyshev interpolation of (p, R) and of J^-1 through the nodes.
             x = (2 * nodes - (lo + hi)) / (hi - lo)
             V = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
-            coef = np.linalg.solve(V, np.concatenate([pn, Rn.reshape(_NODES, 9)], axis=1))
+            coef = np.linalg.solve(V, np.concatenate(
+                [pn, Rn.reshape(_NODES, 9), Jn.reshape(_NODES, 36)], axis=1))
             Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
             Y = Vs @ coef
-            p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:].reshape(N, 3, 3))
+            p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(N, 3, 3))
+            Jinv_guess = Y[:, 12:].reshape(N, 6, 6)
     if p_guess is None:
         p_guess, R_guess = taylor(s)
-    p, R, F, J, Jinv, ok, it = closure.newton(p_guess, R_guess, targets_of(s), tol,
-                                              exact=not real)
+        p, R, F, J, Jinv, ok, it = closure.newton(p_guess, R_guess, targets_of(s), tol,
+                                                  exact=not real)
+    else:
+        p, R, F, J, Jinv, ok, it = _chord_newton(closure, p_guess, R_guess, targets_of(s),
+                                                 tol, Jinv_guess)
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
     tangent = lsolve(J, Jinv, -closure.dF_ds(N))
@@ -424,9 +429,31 @@ def _taylor(closure, p0, R0, targets_of, eps=1e-3):
     return at
 
 
+def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
+    """Newton with an approximate inverse Jacobian (interpolated from the
+    nodes), each solve refined once with the current J (:func:`lsolve`);
+    falls back to exact inverses where the approximation is poor."""
+    F, J = closure.evaluate(p, R, targets)
+    E = np.abs(Jinv @ J - np.eye(6)).max(axis=(1, 2))
+    if E.max() > 1e-4:
+        return closure.newton(p, R, targets, tol, max_iter, exact=True)
+    it = 0
+    while True:
+        err = np.abs(F.real).max(axis=1)
+        if err.max() < tol or it == max_iter:
+            ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
+            return p, R, F, J, Jinv, ok, it
+        dx = -lsolve(J, Jinv, F)
+        p = p + dx[:, :3]
+        R = _exp_left(dx[:, 3:], R)
+        it += 1
+        F, J = closure.evaluate(p, R, targets)
+
+
 def lsolve(J, Jinv, b):
-    """Solve J x = b (b (N,6)) with an inverse of J or of a Jacobian a
-    step below 1e-10 away, refined once (its error is then squared)."""
+    """Solve J x = b (b (N,6)) with an approximate inverse of J (the
+    inverse of a Jacobian a small step away, or one interpolated from the
+    predictor nodes), refined once: the error |I - Jinv J| is squared."""
     x = (Jinv @ b[:, :, None])[:, :, 0]
     return x + (Jinv @ (b - (J @ x[:, :, None])[:, :, 0])[:, :, None])[:, :, 0]
 
