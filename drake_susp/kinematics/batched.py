@@ -38,6 +38,7 @@ import numpy as np
 
 from drake_susp.core.errors import AssemblyError, UsageError
 from drake_susp.core.geometry import frame_with_z
+from drake_susp.kinematics.metrics import atan2 as _atan2
 from drake_susp.kinematics.travel import _drivers
 
 __all__ = ["MinimalClosure", "MinimalSweep", "SolveMinimalSweep", "RunBatchedSweep",
@@ -291,9 +292,14 @@ class MinimalClosure:
         F, J = self.evaluate(p, R, targets)
         Jinv = None
         it = 0
+        # complex step: one more iteration once the real part has converged,
+        # which converges the (linear) imaginary part too
+        extra = 1 if np.iscomplexobj(F) else 0
         while True:
             err = np.abs(F.real).max(axis=1)
             done = err.max() < tol or it == max_iter
+            if done and extra and it < max_iter:
+                extra, done = 0, False
             if Jinv is None or not done:
                 try:
                     Jinv = np.linalg.inv(J)
@@ -319,14 +325,6 @@ class MinimalClosure:
             raise AssemblyError(f"{self.spec.source_file}: design geometry cannot assemble "
                                 f"(closure residual {np.max(np.abs(F.real)):.3g} m)")
         return p[0], R[0]
-
-
-def _atan2(y, x):
-    """atan2 that carries a first-order imaginary part (complex step)."""
-    if np.iscomplexobj(y) or np.iscomplexobj(x):
-        y0, x0, y1, x1 = y.real, x.real, y.imag, x.imag
-        return np.arctan2(y0, x0) + 1j * (x0 * y1 - y0 * x1) / (x0 * x0 + y0 * y0)
-    return np.arctan2(y, x)
 
 
 def _frame_with_z(z):
@@ -373,7 +371,9 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     sweep, then their polynomial interpolant.  Corrector: batched Newton."""
     s = np.asarray(values)
     N = len(s)
-    base = closure.driver_values(p0, R0).real if base is None else base
+    if base is None:
+        base = closure.driver_values(p0, R0)
+        base = base if np.iscomplexobj(p0) else base.real
     base = base + 0 * p0[0]                    # carry a complex dtype
     targets_of = lambda x: base[None, :] + x[:, None] * closure.gains[None, :]
     real = not np.iscomplexobj(p0)

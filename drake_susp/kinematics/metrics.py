@@ -81,8 +81,32 @@ _Z = np.array([0.0, 0.0, 1.0])
 # --------------------------------------------------------------------------
 # helpers
 # --------------------------------------------------------------------------
+def _num(x):
+    """x as a float array, or as a complex one if it is complex (the
+    formulas here are analytic, so a complex step through them gives exact
+    first derivatives; see drake_susp.studies.sensitivity)."""
+    x = np.asarray(x)
+    return x if np.iscomplexobj(x) else x.astype(float, copy=False)
+
+
+def atan2(y, x):
+    """np.arctan2, carrying the first-order imaginary part of complex-step
+    arguments (whose imaginary parts are infinitesimal)."""
+    if np.iscomplexobj(y) or np.iscomplexobj(x):
+        y, x = np.asarray(y), np.asarray(x)
+        y0, x0 = y.real, x.real
+        return np.arctan2(y0, x0) + 1j * (x0 * y.imag - y0 * x.imag) / (x0 * x0 + y0 * y0)
+    return np.arctan2(y, x)
+
+
+def _hypot(x, y):
+    if np.iscomplexobj(x) or np.iscomplexobj(y):
+        return np.sqrt(x * x + y * y)
+    return np.hypot(x, y)
+
+
 def _vec(x, name="vector"):
-    x = np.asarray(x, dtype=float)
+    x = _num(x)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
         raise ValueError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
     return x
@@ -90,7 +114,7 @@ def _vec(x, name="vector"):
 
 def _scalar_out(x):
     """0-d arrays -> numpy scalar; everything else unchanged."""
-    x = np.asarray(x, dtype=float)
+    x = _num(x)
     return x[()] if x.ndim == 0 else x
 
 
@@ -106,7 +130,7 @@ def _dot(a, b):
 
 
 def _norm(a):
-    return np.linalg.norm(a, axis=-1)
+    return np.sqrt(_dot(a, a))
 
 
 def _unit(a):
@@ -140,7 +164,7 @@ def contact_point(W, a_hat, z_g):
     """
     W = _vec(W, "W")
     d = downward_in_plane(a_hat)
-    t = (np.asarray(z_g, dtype=float) - W[..., 2]) / d[..., 2]
+    t = (_num(z_g) - W[..., 2]) / d[..., 2]
     return W + np.asarray(t)[..., None] * d
 
 
@@ -175,7 +199,7 @@ def camber(a_hat):
     sides because ``a_hat`` points outboard on both sides.
     """
     a = _vec(a_hat, "a_hat")
-    return _scalar_out(-np.arctan2(a[..., 2], np.hypot(a[..., 0], a[..., 1])))
+    return _scalar_out(-atan2(a[..., 2], _hypot(a[..., 0], a[..., 1])))
 
 
 def toe(a_hat, sigma):
@@ -185,7 +209,7 @@ def toe(a_hat, sigma):
     """
     a = _vec(a_hat, "a_hat")
     s = _sigma(sigma)
-    return _scalar_out(np.arctan2(a[..., 0], s * a[..., 1]))
+    return _scalar_out(atan2(a[..., 0], s * a[..., 1]))
 
 
 def caster(e_hat):
@@ -195,7 +219,7 @@ def caster(e_hat):
     angle; side independent.
     """
     e = _vec(e_hat, "e_hat")
-    return _scalar_out(np.arctan2(-e[..., 0], e[..., 2]))
+    return _scalar_out(atan2(-e[..., 0], e[..., 2]))
 
 
 def kingpin_inclination(e_hat, sigma):
@@ -203,7 +227,7 @@ def kingpin_inclination(e_hat, sigma):
     [rad], positive with the top of the axis inboard.  Front-view angle."""
     e = _vec(e_hat, "e_hat")
     s = _sigma(sigma)
-    return _scalar_out(np.arctan2(-s * e[..., 1], e[..., 2]))
+    return _scalar_out(atan2(-s * e[..., 1], e[..., 2]))
 
 
 # --------------------------------------------------------------------------
@@ -213,7 +237,7 @@ def _axis_at_height(L, e_hat, z):
     L = _vec(L, "L")
     e = _vec(e_hat, "e_hat")
     with np.errstate(invalid="ignore", divide="ignore"):
-        t = (np.asarray(z, dtype=float) - L[..., 2]) / e[..., 2]
+        t = (_num(z) - L[..., 2]) / e[..., 2]
     return L + np.asarray(t)[..., None] * e
 
 
@@ -340,7 +364,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     P = _vec(P, "P")
     w, v, P = np.broadcast_arrays(w, v, P)
     w2 = _dot(w, w)
-    rot = np.sqrt(w2) > omega_tol
+    rot = np.sqrt(w2).real > omega_tol
     with np.errstate(invalid="ignore", divide="ignore"):
         point = P + np.cross(w, v) / w2[..., None]
         direction = w / np.sqrt(w2)[..., None]
@@ -348,7 +372,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
     direction = np.where(rot[..., None], direction, vdir)
-    vnz = _norm(v) > 0
+    vnz = _norm(v).real > 0
     pitch = np.where(rot, pitch, np.where(vnz, np.inf, np.nan))
     return point, direction, _scalar_out(pitch)
 
@@ -397,7 +421,7 @@ def roll_centre_height(C, fvic, z_g):
     F = _vec(fvic, "fvic")
     with np.errstate(invalid="ignore", divide="ignore"):
         z0 = C[..., 2] + (F[..., 2] - C[..., 2]) * (0.0 - C[..., 1]) / (F[..., 1] - C[..., 1])
-        h = z0 - np.asarray(z_g, dtype=float)
+        h = z0 - _num(z_g)
     h = np.where(np.isfinite(h), h, np.nan)
     return _scalar_out(h)
 
@@ -449,16 +473,16 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     lock (``|cos phi_y| <= gimbal_tol``) ``phi_x`` is set to 0 and the whole
     rotation about the (then coincident) X/Z axes is put into ``phi_z``.
     """
-    R = np.asarray(R, dtype=float)
+    R = _num(R)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
         raise ValueError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
-    cy = np.hypot(R[..., 0, 0], R[..., 1, 0])
-    phi_y = np.arctan2(-R[..., 2, 0], cy)
-    lock = cy <= gimbal_tol
-    phi_x = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
+    cy = _hypot(R[..., 0, 0], R[..., 1, 0])
+    phi_y = atan2(-R[..., 2, 0], cy)
+    lock = cy.real <= gimbal_tol
+    phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))
     # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
-    phi_z = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
-                     np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    phi_z = np.where(lock, atan2(-R[..., 0, 1], R[..., 1, 1]),
+                     atan2(R[..., 1, 0], R[..., 0, 0]))
     return _scalar_out(phi_x), _scalar_out(phi_y), _scalar_out(phi_z)
 
 
@@ -529,7 +553,7 @@ def anti_geometry_angle(P, svic, axle):
         dx = S[..., 0] - P[..., 0]
     else:
         raise ValueError("axle must be 'front' or 'rear'")
-    return _scalar_out(np.arctan2(S[..., 2] - P[..., 2], dx))
+    return _scalar_out(atan2(S[..., 2] - P[..., 2], dx))
 
 
 def anti_dive_percent(beta_f, theta_f, wheelbase, cg_height):

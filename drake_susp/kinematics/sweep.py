@@ -302,13 +302,13 @@ def _corner_columns(raw, spec, model, steer=False):
     if gb.kingpin:
         L, U = raw["L"], raw.get("U", spec.point(gb.kingpin[1]))   # U may be on the chassis
         d = U - L
-        n = np.linalg.norm(d, axis=1)[:, None]
+        n = np.sqrt(np.sum(d * d, axis=1))[:, None]          # complex-step safe
         e = d / n
         dd = raw.get("vU", 0.0) - raw["vL"]
         de = (dd - e * np.sum(e * dd, axis=1)[:, None]) / n
     elif "omega_steer" in raw:
         point, direction, _ = km.screw_axis(raw["omega_steer"], raw["vW_steer"], W)
-        e = direction * np.sign(direction[:, 2])[:, None]
+        e = direction * np.sign(direction[:, 2].real)[:, None]
         L = point
     if e is not None:
         G = km.steer_axis_ground_point(L, e, z_g)

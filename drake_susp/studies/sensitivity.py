@@ -1,0 +1,132 @@
+"""Exact sensitivities of every K&C column to the design variables.
+
+Forward-mode differentiation through the batched solver by the complex
+step: the design variable v becomes v + i h (h = 1e-30 m) and the whole
+chain -- variant hardpoints, design-pose assembly (ride height held),
+the loop closures at every travel point (Newton in complex arithmetic),
+the tangents and the K&C formulas of :mod:`drake_susp.kinematics.metrics`
+-- is evaluated in complex arithmetic; d(column)/dv = Im(column) / h.  With
+no subtraction of nearby values the result is exact to rounding (the
+implicit function theorem applied by the Newton iteration itself: the
+imaginary part of the converged pose is -J^-1 dF/dv h).
+
+Variants are solved in the guided body's pose with the design pose assembled
+from the hardpoints as given, the drivers (wheel-centre height, axle height
+and roll) held at their as-given values; K&C columns are then measured from
+that pose (docs/studies.md).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drake_susp.core.errors import AssemblyError, UsageError
+from drake_susp.kinematics.batched import SolveMinimalSweep, minimal_columns
+from drake_susp.studies.variants import VariantClosure, design_variables, parse_variable
+
+__all__ = ["VariantSweep", "SensitivityResult", "ComputeSensitivities", "column_unit",
+           "sensitivity_unit", "STEP"]
+
+#: Complex step [m].
+STEP = 1e-30
+#: Columns that are not K&C metrics (no derivative is reported).
+_SKIP = ("jacobian_rcond", "residual_m")
+
+
+def VariantSweep(spec, values, mode="parallel", variables=(), deltas=(), tol=1e-12):
+    """K&C columns (name -> (N,) array) of a variant of ``spec`` whose
+    design variables change by ``deltas`` [m] (real or complex), by the
+    batched solver with the design pose assembled from the hardpoints as
+    given.  Raises AssemblyError where a point does not converge."""
+    deltas = np.asarray(deltas) if len(deltas) else np.zeros(0)
+    closure = VariantClosure(spec, mode, list(variables), deltas)
+    dtype = np.result_type(deltas, float)
+    p0, R0 = closure.assemble(closure.origin + np.zeros(3, dtype), np.eye(3, dtype=dtype))
+    s = np.concatenate([[0.0], np.asarray(values, float)])
+    sol = SolveMinimalSweep(closure, s, p0, R0, tol)
+    if not np.all(sol.converged[1:]):
+        i = int(np.flatnonzero(~sol.converged)[0])
+        raise AssemblyError(f"{spec.source_file}: the variant does not close at sweep "
+                            f"parameter {s[i]:g}", travel=s[i])
+    if np.min(sol.rcond) < 1e-10:
+        raise AssemblyError(f"{spec.source_file}: the variant turns singular on the sweep")
+    out = {"roll_deg" if mode == "roll" else "travel_mm":
+           s[1:] * (180.0 / np.pi if mode == "roll" else 1e3)}
+    out.update({k: v[1:] for k, v in minimal_columns(sol).items() if k not in out})
+    return out
+
+
+def column_unit(column):
+    """Unit of a K&C column from its name ('deg', 'mm', 'deg/mm', '-')."""
+    for suffix, unit in (("_deg_per_mm", "deg/mm"), ("_deg", "deg"), ("_mm", "mm")):
+        if column.endswith(suffix):
+            return unit
+    return "-"
+
+
+def sensitivity_unit(column):
+    """Unit of d(column)/d(variable) per mm of the variable."""
+    u = column_unit(column)
+    return "1/mm" if u == "-" else (f"({u})/mm" if "/" in u else f"{u}/mm")
+
+
+@dataclass
+class SensitivityResult:
+    """Derivatives of the K&C columns with respect to design variables.
+
+    ``values``: column -> (N,) at design; ``derivatives``: column -> (N, V)
+    in column unit per metre of the variable; ``variables``: the V
+    DesignVariables; ``parameter``: the sweep column (``travel_mm`` or
+    ``roll_deg``) and ``sweep`` its (N,) values."""
+    model: str
+    mode: str
+    parameter: str
+    sweep: np.ndarray
+    variables: list
+    values: dict
+    derivatives: dict
+
+    def table(self, metrics=None, at=None):
+        """Tidy rows: dicts with metric, parameter value, variable, axis,
+        value (per mm of the variable) and unit.  ``metrics`` limits the
+        columns, ``at`` the sweep values (nearest points)."""
+        metrics = list(self.derivatives) if metrics is None else list(metrics)
+        for m in metrics:
+            if m not in self.derivatives:
+                raise UsageError(f"unknown K&C column '{m}' (columns: "
+                                 f"{', '.join(self.derivatives)})")
+        idx = range(len(self.sweep)) if at is None else \
+            sorted({int(np.argmin(np.abs(self.sweep - a))) for a in np.atleast_1d(at)})
+        rows = []
+        for m in metrics:
+            unit = sensitivity_unit(m)
+            D = self.derivatives[m] * 1e-3
+            for i in idx:
+                for j, v in enumerate(self.variables):
+                    rows.append({"metric": m, self.parameter: float(self.sweep[i]),
+                                 "variable": v.name, "axis": v.axis or v.kind,
+                                 "value": float(D[i, j]), "unit": unit})
+        return rows
+
+
+def ComputeSensitivities(spec, values, mode="parallel", variables=None, progress=None):
+    """Exact d(column)/d(variable) at every point of the sweep ``values``
+    [m, or rad for roll] for ``variables`` (DesignVariables or their text;
+    default every hardpoint coordinate).  Returns a SensitivityResult."""
+    if variables is None:
+        variables = design_variables(spec)
+    variables = [parse_variable(spec, v) if isinstance(v, str) else v for v in variables]
+    if not variables:
+        raise UsageError("no design variables")
+    base = VariantSweep(spec, values, mode)
+    parameter = "roll_deg" if mode == "roll" else "travel_mm"
+    cols = [k for k in base if k not in _SKIP and k != parameter]
+    D = {k: np.empty((len(values), len(variables))) for k in cols}
+    for j, v in enumerate(variables):
+        c = VariantSweep(spec, values, mode, [v], [1j * STEP])
+        for k in cols:
+            D[k][:, j] = np.imag(c[k]) / STEP
+        if progress is not None:
+            progress(j + 1, len(variables))
+    return SensitivityResult(spec.name, mode, parameter, np.real(base[parameter]),
+                             variables, {k: np.real(base[k]) for k in cols}, D)
