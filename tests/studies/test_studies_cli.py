@@ -42,3 +42,50 @@ def test_sensitivity_bad_input(tmp_path, capsys):
     _fails(capsys, ["sensitivity", "five_link", "--metric", "nope", "--travel", "0:10:10",
                     "--csv", str(out)], "unknown K&C column")
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+LAMAT_VARY = [f"{p}.{a}=-20:20" for p in ("upper_front_chassis", "upper_back_chassis",
+                                           "lateral_chassis", "trailing_chassis",
+                                           "tierod_chassis") for a in "xyz"]
+
+
+def test_optimise_lamat_bump_steer(tmp_path, capsys):
+    """Lamat's problem: the five chassis points within ±20 mm, bump steer
+    over ±80 mm minimised, the camber-gain curve within 10 % of the
+    baseline's; the written variant file re-swept by the plant route gives
+    the optimiser's objective."""
+    import json
+    out = tmp_path / "opt"
+    argv = ["optimise", "five_link", "--objective", "toe_rms:1",
+            "--constraint", "camber_gain_deg_per_mm@all~10%", "--travel", "-80:80:20",
+            "--out", str(out)]
+    for v in LAMAT_VARY:
+        argv += ["--vary", v]
+    assert main(argv) == 0
+    r = json.loads((out / "result.json").read_text())
+    assert r["objective_after"] < 1e-2 * r["objective_before"]
+    assert abs(r["objective_after_drake_route"] - r["objective_after"]) <= \
+        1e-9 + 1e-6 * r["objective_after"]
+    assert all(-20 - 1e-9 <= x <= 20 + 1e-9 for x in r["moved_mm"].values())
+    c = r["constraints_at_optimum"][0]
+    assert np.all(np.array(c["value"]) >= np.array(c["lo"]) - 1e-9)
+    assert np.all(np.array(c["value"]) <= np.array(c["hi"]) + 1e-9)
+    assert r["drake_route"]["dof"] == 1 and r["drake_route"]["max_residual_m"] < 1e-12
+    assert (out / "before_after.png").stat().st_size > 1000
+    # refuses to overwrite, names the option
+    capsys.readouterr()
+    _fails(capsys, argv, "exists; give --overwrite")
+
+
+def test_optimise_bad_input(tmp_path, capsys):
+    base = ["optimise", "five_link", "--travel", "-20:20:10", "--out", str(tmp_path / "o")]
+    _fails(capsys, base + ["--vary", "tierod_chassis.q=-1:1", "--objective", "toe_rms"],
+           "unknown axis 'q'")
+    _fails(capsys, base + ["--vary", "tierod_chassis.z=-1:1", "--objective", "nope_rms"],
+           "names no single K&C column")
+    _fails(capsys, base + ["--vary", "tierod_chassis.z=1:2", "--objective", "toe_rms"],
+           "must contain the design value")
+    _fails(capsys, base + ["--vary", "tierod_chassis.z=-1:1", "--objective", "toe_rms",
+                           "--constraint", "camber_gain_deg_per_mm@3~10%"],
+           "is not a sweep point")
+    assert not (tmp_path / "o").exists()
