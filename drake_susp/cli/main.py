@@ -19,7 +19,7 @@ from drake_susp.core.errors import run_reporting_errors
 __all__ = ["main", "parse_range", "SUBCOMMANDS"]
 
 #: Subcommand modules, in help order.  A new analysis adds its name here.
-SUBCOMMANDS = ("kinematics", "describe", "motion", "modal", "sensitivity", "optimise")
+SUBCOMMANDS = ("kinematics", "describe", "motion", "modal", "sensitivity", "optimise", "doe")
 
 
 def _parser():

@@ -105,6 +105,16 @@ def _hypot(x, y):
     return np.hypot(x, y)
 
 
+def _cross(a, b):
+    """a x b over the last axis (np.cross without its axis handling)."""
+    a, b = np.broadcast_arrays(a, b)
+    out = np.empty(a.shape, dtype=np.result_type(a, b))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def _vec(x, name="vector"):
     x = _num(x)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
@@ -175,7 +185,7 @@ def heading(a_hat, sigma):
     """
     a = _vec(a_hat, "a_hat")
     s = _sigma(sigma)
-    return np.asarray(s)[..., None] * _unit(np.cross(a, _Z))
+    return np.asarray(s)[..., None] * _unit(_cross(a, _Z))
 
 
 def horizontal_spin_axis(a_hat):
@@ -366,7 +376,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     w2 = _dot(w, w)
     rot = np.sqrt(w2).real > omega_tol
     with np.errstate(invalid="ignore", divide="ignore"):
-        point = P + np.cross(w, v) / w2[..., None]
+        point = P + _cross(w, v) / w2[..., None]
         direction = w / np.sqrt(w2)[..., None]
         pitch = _dot(w, v) / w2
     vdir = _unit(v)

@@ -33,21 +33,36 @@ STEP = 1e-30
 _SKIP = ("jacobian_rcond", "residual_m")
 
 
-def VariantSweep(spec, values, mode="parallel", variables=(), deltas=(), tol=1e-12):
+def VariantSweep(spec, values, mode="parallel", variables=(), deltas=(), tol=1e-12,
+                 design_rate=False):
     """K&C columns (name -> (N,) array) of a variant of ``spec`` whose
     design variables change by ``deltas`` [m] (real or complex), by the
     batched solver with the design pose assembled from the hardpoints as
-    given.  Raises AssemblyError where a point does not converge."""
+    given.  With ``design_rate`` also returns the columns' exact derivatives
+    with respect to the sweep parameter at the design point (name -> float,
+    column unit per m or rad; a complex step in the parameter).  Raises
+    AssemblyError where a point does not converge or the Jacobian turns
+    singular."""
     deltas = np.asarray(deltas) if len(deltas) else np.zeros(0)
     closure = VariantClosure(spec, mode, list(variables), deltas)
     dtype = np.result_type(deltas, float)
     p0, R0 = closure.assemble(closure.origin + np.zeros(3, dtype), np.eye(3, dtype=dtype))
-    s = np.concatenate([[0.0], np.asarray(values, float)])
+    out = _columns(closure, np.asarray(values, float), p0, R0, tol, mode, spec)
+    if not design_rate:
+        return out
+    if np.iscomplexobj(p0):
+        raise UsageError("design_rate takes real deltas")
+    d = _columns(closure, np.array([1j * STEP]), p0 + 0j, R0 + 0j, tol, mode, spec)
+    return out, {k: float(np.imag(v[0]) / STEP) for k, v in d.items()}
+
+
+def _columns(closure, values, p0, R0, tol, mode, spec):
+    s = np.concatenate([[0.0], values])
     sol = SolveMinimalSweep(closure, s, p0, R0, tol)
     if not np.all(sol.converged[1:]):
         i = int(np.flatnonzero(~sol.converged)[0])
         raise AssemblyError(f"{spec.source_file}: the variant does not close at sweep "
-                            f"parameter {s[i]:g}", travel=s[i])
+                            f"parameter {s[i].real:g}", travel=s[i].real)
     if np.min(sol.rcond) < 1e-10:
         raise AssemblyError(f"{spec.source_file}: the variant turns singular on the sweep")
     out = {"roll_deg" if mode == "roll" else "travel_mm":

@@ -68,6 +68,7 @@ def plot_scatter_matrix(data, path, title, max_points=3000):
             x, y = np.asarray(data[xj])[idx], np.asarray(data[yi])[idx]
             if i == j:
                 ax.hist(x[np.isfinite(x)], bins=30, color="0.5")
+                ax.set_yticks([])
             else:
                 ax.plot(x, y, ".", ms=1.5, alpha=0.4)
             if i == n - 1:
