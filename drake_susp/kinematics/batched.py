@@ -69,6 +69,21 @@ def _cross(a, b, axis=-1):
     return out
 
 
+def _rotv(R, v):
+    """R v for (N,3,3) R and a (3,) or per-point (N,3) v."""
+    return R @ v if v.ndim == 1 else (R @ v[:, :, None])[:, :, 0]
+
+
+def _rotTv(R, v):
+    """R^T v for a (3,3) or per-point (N,3,3) R and (N,3) v."""
+    return v @ R if R.ndim == 2 else (v[:, None, :] @ R)[:, 0]
+
+
+def _rotv_any(R, v):
+    """R v for a (3,3) or per-point (N,3,3) R and (N,3) v."""
+    return v @ R.T if R.ndim == 2 else (R @ v[:, :, None])[:, :, 0]
+
+
 def _norm(a, axis=-1):
     return np.sqrt(np.sum(a * a, axis=axis))
 
@@ -190,6 +205,64 @@ class MinimalClosure:
         self._Call = np.concatenate(pts, axis=1)
         self._design = None
 
+    # -- variants stacked along the point axis ---------------------------
+    @staticmethod
+    def stack(closures):
+        """One closure for V variants of one spec (same mode): every
+        constant gains a leading variant axis; :meth:`take` lays it out per
+        point.  The variants are solved together by SolveMinimalSweep."""
+        import copy
+        c0 = closures[0]
+        out = copy.copy(c0)
+        st = lambda get: np.stack([get(c) for c in closures])
+        for name in ("A", "C", "l", "_Call", "origin"):
+            setattr(out, name, st(lambda c: getattr(c, name)))
+        if c0.sc is not None:
+            out.sc = tuple(st(lambda c: c.sc[k]) for k in range(4))
+        out.driver_points = [None if d is None else st(lambda c: c.driver_points[i])
+                             for i, d in enumerate(c0.driver_points)]
+        out.carrier = {k: st(lambda c: c.carrier[k]) for k in c0.carrier}
+        out.hp = {k: st(lambda c: c.hp[k]) for k in c0.hp}
+        out.radius = {k: st(lambda c: np.asarray(c.radius[k])) for k in c0.radius}
+        out.springs = []
+        for i, (name, kind, _, data) in enumerate(c0.springs):
+            anchor = st(lambda c: c.springs[i][2])
+            if data[0] == "carrier":
+                d = ("carrier", st(lambda c: c.springs[i][3][1]))
+            else:
+                d = ("rod", data[1], st(lambda c: c.springs[i][3][2]),
+                     st(lambda c: c.springs[i][3][3]))
+            out.springs.append((name, kind, anchor, d))
+        out.n_variants = len(closures)
+        out.stacked = True
+        return out
+
+    stacked = False
+    n_variants = 1
+
+    def take(self, idx):
+        """This closure with per-point constants for the variant indices
+        ``idx`` (itself if not stacked)."""
+        if not self.stacked:
+            return self
+        import copy
+        out = copy.copy(self)
+        out.stacked = False
+        tk = lambda a: a[idx]
+        for name in ("A", "C", "l", "_Call", "origin"):
+            setattr(out, name, tk(getattr(self, name)))
+        out.sc = None if self.sc is None else tuple(tk(a) for a in self.sc)
+        out.driver_points = [None if d is None else tk(d) for d in self.driver_points]
+        out.carrier = {k: tk(v) for k, v in self.carrier.items()}
+        out.hp = {k: tk(v) for k, v in self.hp.items()}
+        out.radius = {k: tk(v) for k, v in self.radius.items()}
+        out.springs = [(n, k, tk(a), (d[0], tk(d[1])) if d[0] == "carrier" else
+                        (d[0], d[1], tk(d[2]), tk(d[3]))) for n, k, a, d in self.springs]
+        out.per_point = True
+        return out
+
+    per_point = False
+
     # -- springs (on the carrier or on an SS rod) -------------------------
     def _springs(self):
         """(name, kind, chassis point, body, data) per spring/damper line;
@@ -240,10 +313,10 @@ class MinimalClosure:
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
-            Rc0 = R @ c0
+            Rc0 = _rotv(R, c0)
             w = top - p - Rc0
             for nk in (n1, n2):
-                Rn = R @ nk
+                Rn = _rotv(R, nk)
                 F[:, k] = np.sum(w * Rn, axis=1)
                 if jacobian:
                     J[:, k, :3] = -Rn
@@ -346,7 +419,9 @@ class MinimalSweep:
     (N,) largest closure row [m]; ``rcond`` (N,) reciprocal 1-norm condition
     of the 6x6 Jacobian; ``converged`` (N,) bool; ``iterations`` Newton
     iterations of the final batched correction; ``J``, ``Jinv`` (N,6,6)
-    the Jacobian and its inverse the tangents come from."""
+    the Jacobian and its inverse the tangents come from; ``variant`` (N,)
+    the variant of each point (stacked closures) and ``n_points`` the sweep
+    points per variant; ``closure`` has per-point constants then."""
     closure: MinimalClosure
     s: np.ndarray
     p: np.ndarray
@@ -358,74 +433,96 @@ class MinimalSweep:
     iterations: int
     J: np.ndarray
     Jinv: np.ndarray
+    variant: np.ndarray = None
+    n_points: int = None
 
 
 def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     """Solve ``closure`` at the sweep parameters ``values`` from the
-    consistent design pose (p0, R0) at parameter 0.  ``base``: driver values
-    at parameter 0 (default: those of the design pose).
+    consistent design pose (p0 (3,), R0 (3,3)) at parameter 0, or, for a
+    closure stacked from V variants (:meth:`MinimalClosure.stack`), from
+    their design poses p0 (V,3), R0 (V,3,3): then the points are ordered
+    variant by variant.  ``base``: driver values at parameter 0 (default:
+    those of the design pose).
 
     Predictor: the second-order Taylor curve at the design pose (tangent,
     and its rate from a central second difference of F along the tangent);
     for many points, first a batched Newton at Chebyshev nodes spanning the
-    sweep, then their polynomial interpolant.  Corrector: batched Newton."""
+    sweep, then their polynomial interpolant (poses and inverse Jacobians).
+    Corrector: batched Newton."""
     s = np.asarray(values)
     N = len(s)
+    P0 = p0[None] if p0.ndim == 1 else p0
+    RR0 = R0[None] if R0.ndim == 2 else R0
+    V = len(P0)
+    nd = len(closure.drivers)
     if base is None:
-        base = closure.driver_values(p0, R0)
-        base = base if np.iscomplexobj(p0) else base.real
-    base = base + 0 * p0[0]                    # carry a complex dtype
-    targets_of = lambda x: base[None, :] + x[:, None] * closure.gains[None, :]
-    real = not np.iscomplexobj(p0)
-    taylor = _taylor(closure, p0, R0, targets_of)
+        F, _ = closure.take(np.arange(V)).evaluate(P0, RR0, np.zeros((V, nd)), False)
+        base = F[:, closure.n_closure:]
+        base = base if np.iscomplexobj(P0) else base.real
+    base = np.broadcast_to(base, (V, nd)) + 0 * P0[:, :1]   # carry a complex dtype
+    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
+    real = not np.iscomplexobj(P0)
+    taylor = _taylor(closure, P0, RR0, base, targets_of)
     p_guess = None
+    vidx = np.repeat(np.arange(V), N)
+    x_all = np.tile(s, V)
     if N >= _NODE_MIN_POINTS and real:
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
         k = np.arange(_NODES)
         nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
-        pn, Rn, _, _, Jn, ok, _ = closure.newton(*taylor(nodes), targets_of(nodes), tol)
+        vn, xn = np.repeat(np.arange(V), _NODES), np.tile(nodes, V)
+        pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
+                                                           targets_of(xn, vn), tol)
         if np.all(ok):
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes.
             x = (2 * nodes - (lo + hi)) / (hi - lo)
-            V = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
-            coef = np.linalg.solve(V, np.concatenate(
-                [pn, Rn.reshape(_NODES, 9), Jn.reshape(_NODES, 36)], axis=1))
+            Vm = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
+            Y = np.concatenate([pn, Rn.reshape(-1, 9), Jn.reshape(-1, 36)], axis=1)
+            Y = Y.reshape(V, _NODES, 48).transpose(1, 0, 2).reshape(_NODES, V * 48)
+            coef = np.linalg.solve(Vm, Y)
             Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
-            Y = Vs @ coef
-            p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(N, 3, 3))
-            Jinv_guess = Y[:, 12:].reshape(N, 6, 6)
+            Y = (Vs @ coef).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
+            p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(-1, 3, 3))
+            Jinv_guess = Y[:, 12:].reshape(-1, 6, 6)
+    cl = closure.take(vidx)
     if p_guess is None:
-        p_guess, R_guess = taylor(s)
-        p, R, F, J, Jinv, ok, it = closure.newton(p_guess, R_guess, targets_of(s), tol,
-                                                  exact=not real)
+        p_guess, R_guess = taylor(x_all, vidx)
+        p, R, F, J, Jinv, ok, it = cl.newton(p_guess, R_guess, targets_of(x_all, vidx), tol,
+                                             exact=not real)
     else:
-        p, R, F, J, Jinv, ok, it = _chord_newton(closure, p_guess, R_guess, targets_of(s),
-                                                 tol, Jinv_guess)
+        p, R, F, J, Jinv, ok, it = _chord_newton(cl, p_guess, R_guess,
+                                                 targets_of(x_all, vidx), tol, Jinv_guess)
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
-    tangent = lsolve(J, Jinv, -closure.dF_ds(N))
+    tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
     rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
     residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
-    return MinimalSweep(closure, s, p, R, tangent, residual, rcond, ok, it, J, Jinv)
+    return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
+                        vidx, N)
 
 
-def _taylor(closure, p0, R0, targets_of, eps=1e-3):
-    """The second-order predictor s -> (p, R) at the design pose."""
-    z = np.zeros(1, dtype=p0.dtype)
-    F0, J0 = closure.evaluate(p0[None], R0[None], targets_of(z))
-    t = np.linalg.solve(J0[0], -closure.dF_ds(1)[0])
-    if np.iscomplexobj(p0):
-        a = np.zeros(6)
+def _taylor(closure, P0, R0, base, targets_of, eps=1e-3):
+    """The second-order predictor (x, variant index) -> (p, R) at the
+    design poses (P0 (V,3), R0 (V,3,3))."""
+    V = len(P0)
+    iv = np.arange(V)
+    cV = closure.take(iv)
+    F0, J0 = cV.evaluate(P0, R0, base)
+    t = np.linalg.solve(J0, -cV.dF_ds(V)[:, :, None])[:, :, 0]
+    if np.iscomplexobj(P0):
+        a = np.zeros((V, 6))
     else:
-        e = np.array([eps, -eps])
-        Fe, _ = closure.evaluate(p0 + e[:, None] * t[:3], _exp_left(
-            e[:, None] * t[3:], np.broadcast_to(R0, (2, 3, 3))), targets_of(e), False)
-        a = -np.linalg.solve(J0[0], (Fe[0] + Fe[1] - 2 * F0[0]) / eps ** 2)
+        i2 = np.concatenate([iv, iv])
+        e = np.concatenate([np.full(V, eps), np.full(V, -eps)])
+        Fe, _ = closure.take(i2).evaluate(P0[i2] + e[:, None] * t[i2, :3], _exp_left(
+            e[:, None] * t[i2, 3:], R0[i2]), targets_of(e, i2), False)
+        a = -np.linalg.solve(J0, ((Fe[:V] + Fe[V:] - 2 * F0) / eps ** 2)[:, :, None])[:, :, 0]
 
-    def at(s):
-        s1, s2 = s[:, None], 0.5 * s[:, None] ** 2
-        return (p0 + s1 * t[:3] + s2 * a[:3],
-                _exp_left(s1 * t[3:] + s2 * a[3:], np.broadcast_to(R0, (len(s), 3, 3))))
+    def at(x, vi):
+        s1, s2 = x[:, None], 0.5 * x[:, None] ** 2
+        return (P0[vi] + s1 * t[vi, :3] + s2 * a[vi, :3],
+                _exp_left(s1 * t[vi, 3:] + s2 * a[vi, 3:], R0[vi]))
     return at
 
 
@@ -475,7 +572,7 @@ def minimal_raw(sol):
            "rcond": sol.rcond}
 
     def carrier_point(c_B, rate=(v, omega)):
-        x = R @ c_B
+        x = _rotv(R, c_B)
         return x + p, rate[0] + _cross(rate[1], x)
 
     gb = spec.guided
@@ -525,33 +622,33 @@ def spring_rows(sol, name):
     _, kind, anchor, data = next(sp for sp in sol.closure.springs if sp[0] == name)
     R, p = sol.R, sol.p
     if data[0] == "carrier":
-        x = R @ data[1]
+        x = _rotv(R, data[1])
         u = x + p - anchor
         length = _norm(u)
         g = u / length[:, None]
     else:
         _, row, R_WF, p_B = data
         c = sol.closure
-        A = c.A[:, row]
-        x = R @ c.C[:, row]
+        A = c.A[..., row]
+        x = _rotv(R, c.C[..., row])
         d = x + p - A
         L = _norm(d)
         ur = d / L[:, None]
-        uF = ur @ R_WF
+        uF = _rotTv(R_WF, ur)
         sb = uF[:, 0]
         cb2 = 1.0 - sb * sb
         cb = np.sqrt(cb2)
         sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
-        x0, y0, z0 = p_B
+        x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
         MpB = np.stack([cb * x0 + sb * z0, sa * sb * x0 + ca * y0 - sa * cb * z0,
                         -ca * sb * x0 + sa * y0 + ca * cb * z0], axis=1)
-        r = MpB @ R_WF.T                                   # S - A
+        r = _rotv_any(R_WF, MpB)                           # S - A
         u = A + r - anchor
         length = _norm(u)
-        y = _cross(r, u / length[:, None]) @ R_WF          # (r x u_hat) in F
+        y = _rotTv(R_WF, _cross(r, u / length[:, None]))   # (r x u_hat) in F
         m_y = ca * y[:, 1] + sa * y[:, 2]
         z = np.stack([m_y / cb, -uF[:, 2] * y[:, 0] / cb2, uF[:, 1] * y[:, 0] / cb2], axis=1)
-        z = z @ R_WF.T
+        z = _rotv_any(R_WF, z)
         g = (z - ur * np.sum(ur * z, axis=1)[:, None]) / L[:, None]
     cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
     return cache[name]
@@ -587,7 +684,7 @@ def _steer_twist(sol):
         t = t - w * (np.sum(cvec * t, axis=1) / (1.0 + np.sum(cvec * w, axis=1)))[:, None]
     v, omega = t[:, :3], t[:, 3:]
     wl = c.spec.guided.wheels[0]
-    x = sol.R @ c.carrier[wl.center_point]
+    x = _rotv(sol.R, c.carrier[wl.center_point])
     return omega, v + _cross(omega, x)
 
 
@@ -599,14 +696,16 @@ def minimal_columns(sol):
     raw = minimal_raw(sol)
     springs = [(name, "ground", anchor, None, None, kind) for name, kind, anchor, _ in c.springs]
     spec = c.spec
+    ref = 0 if sol.variant is None else sol.variant * sol.n_points
     if spec.template == "rigid_axle":
-        return ks._axle_columns(raw, spec.guided.wheels)
+        return ks._axle_columns(raw, spec.guided.wheels, ref)
     wheels = tuple(type(w)(w.side, w.sigma, w.center_point, w.center, w.spin_axis,
                            c.radius[w.side]) for w in spec.guided.wheels)
     view = SimpleNamespace(guided=SimpleNamespace(wheels=wheels, kingpin=spec.guided.kingpin,
                                                   name=spec.guided.name),
                            point=lambda n: c.hp[n])
-    return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False)
+    return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False,
+                              ref=ref)
 
 
 # -- the plant route's bookkeeping: q, sampled residuals ----------------------

@@ -270,10 +270,11 @@ class SpringLengthRow:
         return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
 
 
-def _corner_columns(raw, spec, model, steer=False):
+def _corner_columns(raw, spec, model, steer=False, ref=0):
     """K&C columns of an independent corner.  In a steer sweep the tangent
     is per unit rack travel: the travel gradients, motion ratios and instant
-    centres are replaced by the steer gradients."""
+    centres are replaced by the steer gradients.  ``ref``: index of the
+    design sample displacements are measured from (or one per sample)."""
     w = spec.guided.wheels[0]
     sigma = w.sigma
     a_B = w.spin_axis          # guided body is world-aligned at design
@@ -283,7 +284,7 @@ def _corner_columns(raw, spec, model, steer=False):
     da = np.cross(omega, a)
     W = raw[f"W_{w.side}"]
     vW = raw[f"vW_{w.side}"]
-    i0 = 0
+    i0 = ref
     z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
     C = km.contact_point(W, a, z_g)
     cols = {}
@@ -346,10 +347,10 @@ def _corner_columns(raw, spec, model, steer=False):
     return cols
 
 
-def _axle_columns(raw, wheels):
+def _axle_columns(raw, wheels, ref=0):
     R = raw["R"]
     phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
-    i0 = 0
+    i0 = ref
     P = raw["origin"]
     cols = {}
     cols["roll_deg"] = phi_x * _DEG

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_susp.core.errors import AssemblyError, UsageError
-from drake_susp.studies.sensitivity import VariantSweep
+from drake_susp.studies.sensitivity import VariantSweeps
 from drake_susp.studies.variants import parse_bounds
 
 __all__ = ["DESIGNS", "MakeDesign", "EvaluateChunk", "DoeResult", "RunDoe",
@@ -81,14 +81,13 @@ def EvaluateChunk(spec, values, mode, variables, deltas, start):
     status, reason = [], []
     stats = {}
     i0 = int(np.argmin(np.abs(values)))
-    for k in range(K):
-        try:
-            cols, rate = VariantSweep(spec, values, mode, variables, deltas[k],
-                                      design_rate=True)
-        except (AssemblyError, np.linalg.LinAlgError, FloatingPointError) as exc:
+    results = VariantSweeps(spec, values, mode, variables, deltas, design_rate=True)
+    for k, r in enumerate(results):
+        if isinstance(r, Exception):
             status.append("failed")
-            reason.append(" ".join(str(exc).split())[:300])
+            reason.append(" ".join(str(r).split())[:300])
             continue
+        cols, rate = r
         status.append("ok")
         reason.append("")
         for c, x in cols.items():

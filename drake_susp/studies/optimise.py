@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drake_susp.core.errors import AssemblyError, UsageError
-from drake_susp.studies.sensitivity import STEP, VariantSweep
+from drake_susp.studies.sensitivity import STEP, VariantSweep, VariantSweeps
 from drake_susp.studies.variants import parse_bounds
 
 __all__ = ["Objective", "Constraint", "parse_objective", "parse_constraint",
@@ -228,12 +228,13 @@ class _Problem:
             f = evaluate_objective(self.objectives, base)
             g = self._g_of(base, x)
             df, dg = np.zeros(n), np.zeros((len(g), n))
-            for j in range(n):
-                d = x.astype(complex)
-                d[j] += 1j * STEP
-                c = self._columns(d)
+            D = x[None, :] + 1j * STEP * np.eye(n)
+            for j, c in enumerate(VariantSweeps(spec, values, mode, variables, D)):
+                if isinstance(c, Exception):
+                    raise c
+                c["_design"] = {k: v[self.i0] for k, v in c.items()}
                 df[j] = np.imag(evaluate_objective(self.objectives, c)) / STEP
-                dg[:, j] = np.imag(self._g_of(c, d)) / STEP
+                dg[:, j] = np.imag(self._g_of(c, D[j])) / STEP
             self.ok = True
         except AssemblyError:
             # a variant that does not assemble over the sweep: reject the step

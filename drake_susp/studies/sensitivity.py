@@ -24,7 +24,7 @@ from drake_susp.core.errors import AssemblyError, UsageError
 from drake_susp.kinematics.batched import SolveMinimalSweep, minimal_columns
 from drake_susp.studies.variants import VariantClosure, design_variables, parse_variable
 
-__all__ = ["VariantSweep", "SensitivityResult", "ComputeSensitivities", "column_unit",
+__all__ = ["VariantSweep", "VariantSweeps", "SensitivityResult", "ComputeSensitivities", "column_unit",
            "sensitivity_unit", "STEP"]
 
 #: Complex step [m].
@@ -69,6 +69,77 @@ def _columns(closure, values, p0, R0, tol, mode, spec):
            s[1:] * (180.0 / np.pi if mode == "roll" else 1e3)}
     out.update({k: v[1:] for k, v in minimal_columns(sol).items() if k not in out})
     return out
+
+
+def VariantSweeps(spec, values, mode, variables, deltas, tol=1e-12, design_rate=False):
+    """:func:`VariantSweep` for many variants at once (deltas (V, nvar)
+    [m]), solved together by one stacked batched solve.  Returns a list of
+    V entries, each the columns (and design rates) of that variant, or the
+    AssemblyError that rejects it.  Falls back to one variant at a time
+    when the stacked solve cannot proceed (a singular Jacobian somewhere)."""
+    from drake_susp.kinematics.batched import MinimalClosure
+    deltas = np.asarray(deltas)
+    deltas = deltas if np.iscomplexobj(deltas) else deltas.astype(float)
+    V = len(deltas)
+    out = [None] * V
+    closures = [VariantClosure(spec, mode, list(variables), d) for d in deltas]
+    st = MinimalClosure.stack(closures)
+    cV = st.take(np.arange(V))
+    P = cV.origin + np.zeros(3, deltas.dtype)
+    R = np.broadcast_to(np.eye(3, dtype=deltas.dtype), (V, 3, 3)).copy()
+    nd = len(cV.drivers)
+    F, _ = cV.evaluate(P, R, np.zeros((V, nd)), False)
+    try:
+        p0, R0, F, _, _, ok, _ = cV.newton(P, R, F[:, cV.n_closure:], 1e-13, 30)
+    except np.linalg.LinAlgError:
+        ok = np.zeros(V, bool)
+    good = np.flatnonzero(ok)
+    for i in np.flatnonzero(~ok):
+        out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+    if not len(good):
+        return out
+    st = MinimalClosure.stack([closures[i] for i in good])
+    values = np.asarray(values, float)
+    try:
+        cols, conv, rc = _stacked_columns(st, values, p0[good], R0[good], tol, mode)
+        rates = None
+        if design_rate:
+            rates, _, _ = _stacked_columns(st, np.array([1j * STEP]), p0[good] + 0j,
+                                           R0[good] + 0j, tol, mode)
+    except (AssemblyError, np.linalg.LinAlgError):
+        for i in good:
+            out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+        return out
+    for k, i in enumerate(good):
+        if not np.all(conv[k]) or np.min(rc[k]) < 1e-10:
+            out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+            continue
+        c = {name: v[k] for name, v in cols.items()}
+        out[i] = (c, {name: float(np.imag(v[k, 0]) / STEP) for name, v in rates.items()}) \
+            if design_rate else c
+    return out
+
+
+def _one(spec, values, mode, variables, delta, tol, design_rate):
+    try:
+        return VariantSweep(spec, values, mode, variables, delta, tol, design_rate)
+    except AssemblyError as exc:
+        return exc
+
+
+def _stacked_columns(st, values, p0, R0, tol, mode):
+    """Columns (name -> (V, N)), convergence (V, N) and rcond (V, N) of a
+    stacked closure over ``values`` (the design point is solved first and
+    dropped)."""
+    s = np.concatenate([[0.0], values])
+    sol = SolveMinimalSweep(st, s, p0, R0, tol)
+    V, n = len(p0), len(s)
+    cols = {"roll_deg" if mode == "roll" else "travel_mm":
+            np.tile(s[1:] * (180.0 / np.pi if mode == "roll" else 1e3), (V, 1))}
+    for k, v in minimal_columns(sol).items():
+        if k not in cols:
+            cols[k] = v.reshape(V, n)[:, 1:]
+    return cols, sol.converged.reshape(V, n)[:, 1:], sol.rcond.reshape(V, n)[:, 1:]
 
 
 def column_unit(column):
@@ -137,8 +208,11 @@ def ComputeSensitivities(spec, values, mode="parallel", variables=None, progress
     parameter = "roll_deg" if mode == "roll" else "travel_mm"
     cols = [k for k in base if k not in _SKIP and k != parameter]
     D = {k: np.empty((len(values), len(variables))) for k in cols}
-    for j, v in enumerate(variables):
-        c = VariantSweep(spec, values, mode, [v], [1j * STEP])
+    # one stacked complex solve: variant j steps variable j by i h
+    steps = VariantSweeps(spec, values, mode, variables, 1j * STEP * np.eye(len(variables)))
+    for j, c in enumerate(steps):
+        if isinstance(c, Exception):
+            raise c
         for k in cols:
             D[k][:, j] = np.imag(c[k]) / STEP
         if progress is not None:

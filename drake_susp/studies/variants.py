@@ -116,8 +116,10 @@ def design_variables(spec, kinds=("hardpoint",)):
 
 
 def variant_hardpoints(spec, variables, deltas):
-    """(hardpoints, loaded radii, rod lengths) of the variant whose
-    variables change by ``deltas`` [m] from design (may be complex)."""
+    """(hardpoints, loaded radii, SS rod lengths) of the variant whose
+    variables change by ``deltas`` [m] from design (may be complex).  A
+    length variable adds its delta to the length the (moved) hardpoints
+    give the rod."""
     hp = dict(spec.hardpoints)
     radius, lengths = {}, {}
     for v, d in zip(variables, deltas):
@@ -128,7 +130,11 @@ def variant_hardpoints(spec, variables, deltas):
         elif v.kind == "radius":
             radius[v.name] = v.value(spec) + d
         else:
-            lengths[v.name] = lengths.get(v.name, v.value(spec)) + d
+            lengths[v.name] = lengths.get(v.name, 0.0) + d
+    for name, d in list(lengths.items()):
+        link = next(l for l in spec.links if l.name == name)
+        r = hp[link.guided[0]] - hp[link.chassis[0]]
+        lengths[name] = np.sqrt(np.sum(r * r)) + d
     return hp, radius, lengths
 
 
