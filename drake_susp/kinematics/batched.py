@@ -121,6 +121,19 @@ def _unit(v):
 
 def _name_of(spec, point):
     """The hardpoint name whose coordinates equal ``point`` (or None)."""
+    key = (id(spec), id(point))
+    if key in _NAME_CACHE and _NAME_CACHE[key][0] is spec:
+        return _NAME_CACHE[key][1]
+    if len(_NAME_CACHE) > 64:
+        _NAME_CACHE.clear()
+    _NAME_CACHE[key] = (spec, _find_name(spec, point))
+    return _NAME_CACHE[key][1]
+
+
+_NAME_CACHE = {}
+
+
+def _find_name(spec, point):
     for name, p in spec.hardpoints.items():
         if np.array_equal(p, point):
             return name

@@ -78,28 +78,22 @@ def EvaluateChunk(spec, values, mode, variables, deltas, start):
     rows = {"sample": np.arange(start, start + K)}
     for j, v in enumerate(variables):
         rows[f"d_{v.label}_mm"] = deltas[:, j] * 1e3
-    status, reason = [], []
-    stats = {}
     i0 = int(np.argmin(np.abs(values)))
-    results = VariantSweeps(spec, values, mode, variables, deltas, design_rate=True)
-    for k, r in enumerate(results):
-        if isinstance(r, Exception):
-            status.append("failed")
-            reason.append(" ".join(str(r).split())[:300])
-            continue
-        cols, rate = r
-        status.append("ok")
-        reason.append("")
-        for c, x in cols.items():
-            if c in _SKIP or c.startswith(("travel_mm", "roll_deg")):
-                continue
-            if c not in stats:
-                stats[c] = np.full((K, 4), np.nan)
-            fin = np.isfinite(x)
-            if fin.any():
-                stats[c][k, 0], stats[c][k, 1] = np.min(x[fin]), np.max(x[fin])
-            stats[c][k, 2] = x[i0]
-            stats[c][k, 3] = rate[c] * (np.pi / 180 if mode == "roll" else 1e-3)
+    cols, rates, errors = VariantSweeps(spec, values, mode, variables, deltas,
+                                        design_rate=True, stacked=True)
+    status = ["failed" if e is not None else "ok" for e in errors]
+    reason = ["" if e is None else " ".join(str(e).split())[:300] for e in errors]
+    stats = {}
+    scale = np.pi / 180 if mode == "roll" else 1e-3
+    with np.errstate(all="ignore"):
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)       # all-NaN rows
+            for c, x in (cols or {}).items():
+                if c in _SKIP or c.startswith(("travel_mm", "roll_deg")):
+                    continue
+                stats[c] = np.column_stack([np.nanmin(x, axis=1), np.nanmax(x, axis=1),
+                                            x[:, i0], rates[c] * scale])
     rows["status"] = np.array(status)
     rows["reason"] = np.array(reason)
     for c, a in stats.items():
@@ -112,17 +106,19 @@ def check_bounds(spec, values, mode, variables, bounds):
     """Refuse bounds at which the model does not assemble at the design
     point or close over the sweep: each variable alone at its lower and
     upper bound (UsageError naming it)."""
-    VariantSweep(spec, values, mode)
-    for j, v in enumerate(variables):
-        for b in bounds[j]:
-            d = np.zeros(len(variables))
-            d[j] = b
-            try:
-                VariantSweep(spec, values, mode, variables, d)
-            except AssemblyError as exc:
-                raise UsageError(f"--vary {v.label}: at {b * 1e3:+g} mm the model does not "
-                                 f"assemble over the sweep ({' '.join(str(exc).split())})") \
-                    from None
+    n = len(variables)
+    D = np.zeros((2 * n + 1, n))
+    for j in range(n):
+        D[2 * j + 1, j], D[2 * j + 2, j] = bounds[j]
+    results = VariantSweeps(spec, values, mode, variables, D)
+    if isinstance(results[0], Exception):
+        raise UsageError(f"{spec.source_file}: the design does not close over the sweep "
+                         f"({' '.join(str(results[0]).split())})")
+    for k, r in enumerate(results[1:]):
+        if isinstance(r, Exception):
+            j, b = k // 2, bounds[k // 2][k % 2]
+            raise UsageError(f"--vary {variables[j].label}: at {b * 1e3:+g} mm the model does "
+                             f"not assemble over the sweep ({' '.join(str(r).split())})")
 
 
 @dataclass

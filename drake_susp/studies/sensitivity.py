@@ -71,17 +71,21 @@ def _columns(closure, values, p0, R0, tol, mode, spec):
     return out
 
 
-def VariantSweeps(spec, values, mode, variables, deltas, tol=1e-12, design_rate=False):
+def VariantSweeps(spec, values, mode, variables, deltas, tol=1e-12, design_rate=False,
+                  stacked=False):
     """:func:`VariantSweep` for many variants at once (deltas (V, nvar)
     [m]), solved together by one stacked batched solve.  Returns a list of
     V entries, each the columns (and design rates) of that variant, or the
-    AssemblyError that rejects it.  Falls back to one variant at a time
-    when the stacked solve cannot proceed (a singular Jacobian somewhere)."""
+    AssemblyError that rejects it.  With ``stacked`` returns instead
+    (columns name -> (V, N), rates name -> (V,) or None, errors: list of V
+    exceptions or None), rows of rejected variants NaN.  Variants the
+    stacked solve cannot take (a singular Jacobian) are solved one by one."""
     from drake_susp.kinematics.batched import MinimalClosure
     deltas = np.asarray(deltas)
     deltas = deltas if np.iscomplexobj(deltas) else deltas.astype(float)
     V = len(deltas)
-    out = [None] * V
+    errors = [None] * V
+    single = {}
     closures = [VariantClosure(spec, mode, list(variables), d) for d in deltas]
     st = MinimalClosure.stack(closures)
     cV = st.take(np.arange(V))
@@ -94,30 +98,62 @@ def VariantSweeps(spec, values, mode, variables, deltas, tol=1e-12, design_rate=
     except np.linalg.LinAlgError:
         ok = np.zeros(V, bool)
     good = np.flatnonzero(ok)
-    for i in np.flatnonzero(~ok):
-        out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
-    if not len(good):
-        return out
-    st = MinimalClosure.stack([closures[i] for i in good])
+    cols = rates = None
     values = np.asarray(values, float)
-    try:
-        cols, conv, rc = _stacked_columns(st, values, p0[good], R0[good], tol, mode)
-        rates = None
-        if design_rate:
-            rates, _, _ = _stacked_columns(st, np.array([1j * STEP]), p0[good] + 0j,
-                                           R0[good] + 0j, tol, mode)
-    except (AssemblyError, np.linalg.LinAlgError):
-        for i in good:
-            out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+    if len(good):
+        st = MinimalClosure.stack([closures[i] for i in good])
+        try:
+            cols, conv, rc = _stacked_columns(st, values, p0[good], R0[good], tol, mode)
+            if design_rate:
+                rates, _, _ = _stacked_columns(st, np.array([1j * STEP]), p0[good] + 0j,
+                                               R0[good] + 0j, tol, mode)
+                rates = {k: np.imag(v[:, 0]) / STEP for k, v in rates.items()}
+            bad = ~np.all(conv, axis=1) | (np.min(rc, axis=1) < 1e-10)
+        except (AssemblyError, np.linalg.LinAlgError):
+            cols, bad = None, np.ones(len(good), bool)
+        ok[good[bad]] = False
+    for i in np.flatnonzero(~ok):
+        single[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+    # assemble the outputs
+    if cols is not None:
+        pos = {int(i): k for k, i in enumerate(good)}
+    if not stacked:
+        out = []
+        for i in range(V):
+            if i in single:
+                out.append(single[i])
+                continue
+            k = pos[i]
+            c = {name: v[k] for name, v in cols.items()}
+            out.append((c, {name: float(v[k]) for name, v in rates.items()})
+                       if design_rate else c)
         return out
-    for k, i in enumerate(good):
-        if not np.all(conv[k]) or np.min(rc[k]) < 1e-10:
-            out[i] = _one(spec, values, mode, variables, deltas[i], tol, design_rate)
+    template = cols if cols is not None else next(
+        (r[0] if design_rate else r for r in single.values() if not isinstance(r, Exception)),
+        None)
+    if template is None:
+        return None, None, [single[i] for i in range(V)]
+    n = len(values)
+    dt = np.result_type(*[np.asarray(v).dtype for v in template.values()])
+    C = {name: np.full((V, n), np.nan, dtype=dt) for name in template}
+    Rt = {name: np.full(V, np.nan) for name in template} if design_rate else None
+    if cols is not None:
+        idx = [i for i in good if i not in single]
+        sel = [pos[i] for i in idx]
+        for name in C:
+            C[name][idx] = cols[name][sel]
+            if design_rate:
+                Rt[name][idx] = rates[name][sel]
+    for i, r in single.items():
+        if isinstance(r, Exception):
+            errors[i] = r
             continue
-        c = {name: v[k] for name, v in cols.items()}
-        out[i] = (c, {name: float(np.imag(v[k, 0]) / STEP) for name, v in rates.items()}) \
-            if design_rate else c
-    return out
+        c, rr = r if design_rate else (r, None)
+        for name in C:
+            C[name][i] = c[name]
+            if design_rate:
+                Rt[name][i] = rr[name]
+    return C, Rt, errors
 
 
 def _one(spec, values, mode, variables, delta, tol, design_rate):
