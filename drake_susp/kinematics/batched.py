@@ -509,7 +509,8 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
     tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
-    rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
+    n1 = _norm1(np.stack([J, Jinv]).reshape(-1, 6, 6)).reshape(2, -1)
+    rcond = 1.0 / (n1[0] * n1[1])
     residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
                         vidx, N)
@@ -691,9 +692,12 @@ def _steer_twist(sol):
         i = c.n_closure                                   # the travel row
         _, row = spring_rows(sol, spring[0])
         cvec = row - sol.J[:, i]
-        e = np.zeros((N, 6))
-        e[:, i] = 1.0
-        w = lsolve(sol.J, Jinv, e)
+        if len(c.drivers) == 1 and c.gains[0] != 0:
+            w = sol.tangent / c.gains[0]              # the tangent is J^-1 e_i gain
+        else:
+            e = np.zeros((N, 6))
+            e[:, i] = 1.0
+            w = lsolve(sol.J, Jinv, e)
         t = t - w * (np.sum(cvec * t, axis=1) / (1.0 + np.sum(cvec * w, axis=1)))[:, None]
     v, omega = t[:, :3], t[:, 3:]
     wl = c.spec.guided.wheels[0]
@@ -747,6 +751,18 @@ class _PlantMap:
         q = np.zeros((N, self.model.plant.num_positions()))
         hp = self.model.spec.hardpoints
         origin = c.origin.real
+        rods = [(j, i0) for j, i0 in self.joints if j.kind == "universal" and j.child in c.rods]
+        if rods:
+            # all SS rods at once; the rack (locked at 0) is world-aligned, so
+            # X_PF is X_WF for a rod on it too
+            rows = [c.rods[j.child][0] for j, _ in rods]
+            u = R @ c.C[:, rows].real + p[:, :, None] - c.A[:, rows].real     # (N, 3, k)
+            u = u / np.sqrt(np.sum(u * u, axis=1))[:, None, :]
+            R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
+            uF = (u.transpose(0, 2, 1)[:, :, None, :] @ R_WF)[:, :, 0, :]    # (N, k, 3)
+            cols = np.array([i0 for _, i0 in rods])
+            q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
+            q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
                 from drake_susp.kinematics.metrics import rpy_from_rotation
@@ -756,13 +772,7 @@ class _PlantMap:
             elif j.kind == "prismatic" and j.child == "steering_rack":
                 q[:, i0] = q_rack
             elif j.kind == "universal" and j.child in c.rods:
-                row = c.rods[j.child][0]
-                G = (R @ c.C[:, row].real) + p
-                u = G - c.A[:, row].real
-                # the rack (locked at 0) is world-aligned, so X_PF is X_WF either way
-                uF = (u / np.linalg.norm(u, axis=1)[:, None]) @ j.X_PF[:3, :3]
-                q[:, i0] = np.arctan2(-uF[:, 1], uF[:, 2])
-                q[:, i0 + 1] = np.arcsin(np.clip(uF[:, 0], -1, 1))
+                pass                                                 # above
             elif j.kind == "revolute" and j.parent == "ground":      # RS arm
                 link = next(l for l in self.model.spec.links if l.name == j.child)
                 G = (R @ (hp[link.guided[0]] - origin)) + p
