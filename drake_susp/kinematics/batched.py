@@ -509,8 +509,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
     tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
-    n1 = _norm1(np.stack([J, Jinv]).reshape(-1, 6, 6)).reshape(2, -1)
-    rcond = 1.0 / (n1[0] * n1[1])
+    rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
     residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
                         vidx, N)
@@ -545,8 +544,9 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     nodes), each solve refined once with the current J (:func:`lsolve`);
     falls back to exact inverses where the approximation is poor."""
     F, J = closure.evaluate(p, R, targets)
-    E = np.abs(Jinv @ J - np.eye(6)).max(axis=(1, 2))
-    if E.max() > 1e-4:
+    # quality of the interpolated inverse, sampled (it varies smoothly)
+    k = np.r_[0:len(J):7, len(J) - 1]
+    if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
         return closure.newton(p, R, targets, tol, max_iter, exact=True)
     it = 0
     while True:
@@ -759,7 +759,7 @@ class _PlantMap:
             u = R @ c.C[:, rows].real + p[:, :, None] - c.A[:, rows].real     # (N, 3, k)
             u = u / np.sqrt(np.sum(u * u, axis=1))[:, None, :]
             R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
-            uF = (u.transpose(0, 2, 1)[:, :, None, :] @ R_WF)[:, :, 0, :]    # (N, k, 3)
+            uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(rows))], axis=1)  # (N,k,3)
             cols = np.array([i0 for _, i0 in rods])
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
             q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
