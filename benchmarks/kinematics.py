@@ -239,12 +239,20 @@ def _batched_vs_exudyn(reps, missed):
           f"best of {max(reps, 10)} interleaved runs")
     print(f"  {'points':>6}{'batched ms/pt':>15}{'drake ms/pt':>13}{'Exudyn ms/pt':>14}"
           f"{'Exudyn/batched':>16}{'target':>8}{'':>6}{'|dp| m':>10}{'|dR|':>10}")
+    from drake_susp.kinematics import batched
+    from drake_susp.kinematics.position import SolveOptions
+    closure = batched.MinimalClosure(model.spec, "parallel")
+    p0, R0, _, _ = batched.design_pose(model, SolveOptions())
+    solve_only = {}
     for n, target in ((1001, TARGET_EXUDYN_1001), (101, TARGET_EXUDYN_101)):
         travel = np.linspace(-TRAVEL_MM, TRAVEL_MM, n) * 1e-3
-        tb, td, te = _best_interleaved(
+        s = np.concatenate([[0.0], travel])
+        tb, td, te, ts = _best_interleaved(
             [lambda: RunKinematicSweep(model, travel, poses=False, solver="batched"),
              lambda: RunKinematicSweep(model, travel, poses=False, solver="drake"),
-             lambda: ex.Sweep(travel)], max(reps, 10))
+             lambda: ex.Sweep(travel),
+             lambda: batched.SolveMinimalSweep(closure, s, p0, R0)], max(reps, 10))
+        solve_only[n] = (ts, te)
         res = RunKinematicSweep(model, travel, poses=True, solver="batched")
         X = res.body_poses[model.guided]
         e = ex.Sweep(travel)
@@ -261,6 +269,9 @@ def _batched_vs_exudyn(reps, missed):
               f"{ratio:>15.2f}x{target:>7.1f}x{'PASS' if ok else 'FAIL':>6}{dp:>10.1e}{dR:>10.1e}")
     print(f"  (target at 1001 points also <= {TARGET_BATCHED_MS} ms/pt; |dp|, |dR|: largest "
           "difference of the carrier position [m] and rotation-matrix entries from Exudyn's)")
+    for n, (ts, te) in solve_only.items():
+        print(f"  poses and tangents only (SolveMinimalSweep, no K&C columns, no plant check), "
+              f"{n} points: {ts / n * 1e3:.4f} ms/pt, {te / ts:.2f}x Exudyn (not a target)")
 
 
 def _build_times(reps, missed):
