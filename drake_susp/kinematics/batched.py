@@ -84,13 +84,21 @@ def _rotv_any(R, v):
     return v @ R.T if R.ndim == 2 else (R @ v[:, :, None])[:, :, 0]
 
 
+def _dot(a, b, axis=-1):
+    """Sum over a length-3 ``axis`` (-1 or 1) of a * b, written out (numpy's
+    reduction over a short axis costs several times more)."""
+    if axis == -1:
+        return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+
 def _norm(a, axis=-1):
-    return np.sqrt(np.sum(a * a, axis=axis))
+    return np.sqrt(_dot(a, a, axis))
 
 
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
-    th2 = (dth * dth).sum(axis=1)
+    th2 = _dot(dth, dth)
     if th2.real.max() < 2.5e-3:
         # |dth| < 0.05: the series to th^6 is exact to 1e-16
         a = 1.0 - th2 * (1 / 6 - th2 * (1 / 120 - th2 / 5040))
@@ -110,7 +118,7 @@ def _exp_left(dth, R):
 def _orthonormal(R):
     """Nearest-enough rotation to an interpolated R (Gram-Schmidt on columns)."""
     x = R[:, :, 0] / _norm(R[:, :, 0])[:, None]
-    y = R[:, :, 1] - x * np.sum(x * R[:, :, 1], axis=1)[:, None]
+    y = R[:, :, 1] - x * _dot(x, R[:, :, 1])[:, None]
     y = y / _norm(y)[:, None]
     return np.stack([x, y, _cross(x, y)], axis=2)
 
@@ -330,7 +338,7 @@ class MinimalClosure:
             w = top - p - Rc0
             for nk in (n1, n2):
                 Rn = _rotv(R, nk)
-                F[:, k] = np.sum(w * Rn, axis=1)
+                F[:, k] = _dot(w, Rn)
                 if jacobian:
                     J[:, k, :3] = -Rn
                     J[:, k, 3:] = _cross(Rn, w) - _cross(Rc0, Rn)
@@ -571,7 +579,8 @@ def lsolve(J, Jinv, b):
 
 def _norm1(M):
     """1-norm of each matrix of a stack."""
-    return np.max(np.sum(np.abs(M.real), axis=1), axis=1)
+    A = np.abs(M.real)
+    return (A[:, 0] + A[:, 1] + A[:, 2] + A[:, 3] + A[:, 4] + A[:, 5]).max(axis=1)
 
 
 # -- raw vectors for the K&C columns -----------------------------------------
@@ -663,7 +672,7 @@ def spring_rows(sol, name):
         m_y = ca * y[:, 1] + sa * y[:, 2]
         z = np.stack([m_y / cb, -uF[:, 2] * y[:, 0] / cb2, uF[:, 1] * y[:, 0] / cb2], axis=1)
         z = _rotv_any(R_WF, z)
-        g = (z - ur * np.sum(ur * z, axis=1)[:, None]) / L[:, None]
+        g = (z - ur * _dot(ur, z)[:, None]) / L[:, None]
     cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
     return cache[name]
 
@@ -757,7 +766,7 @@ class _PlantMap:
             # X_PF is X_WF for a rod on it too
             rows = [c.rods[j.child][0] for j, _ in rods]
             u = R @ c.C[:, rows].real + p[:, :, None] - c.A[:, rows].real     # (N, 3, k)
-            u = u / np.sqrt(np.sum(u * u, axis=1))[:, None, :]
+            u = u / _norm(u, axis=1)[:, None, :]
             R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
             uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(rows))], axis=1)  # (N,k,3)
             cols = np.array([i0 for _, i0 in rods])
@@ -800,7 +809,7 @@ class _PlantMap:
         R_SM = np.einsum("nji,jk,nkl->nil", R_FS, R_WF.T, R_WM)   # = Rz(gamma)
         q[:, i_rev] = np.arctan2(R_SM[:, 1, 0], R_SM[:, 0, 0])
         p_M = p + R @ X_CM[:3, 3]
-        q[:, i_pri] = np.sum((p_M - j.X_PF[:3, 3]) * R_WM[:, :, 2], axis=1)
+        q[:, i_pri] = _dot(p_M - j.X_PF[:3, 3], R_WM[:, :, 2])
 
 
 _PLANT_MAPS = {}

@@ -136,7 +136,8 @@ def _sigma(sigma):
 
 
 def _dot(a, b):
-    return np.sum(a * b, axis=-1)
+    # written out: numpy's reduction over a length-3 axis costs several times more
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
 
 
 def _norm(a):
