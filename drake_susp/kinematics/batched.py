@@ -192,8 +192,9 @@ class MinimalClosure:
                     self.link_of_row.append(link.name)
             else:
                 sc = link
-        self.A = np.array(A).T                     # (3, m) chassis ends
-        self.C = np.array(C).T                     # (3, m) carrier ends, carrier frame
+        # contiguous: numpy's matmul is several times slower on a transposed view
+        self.A = np.ascontiguousarray(np.array(A).T)     # (3, m) chassis ends
+        self.C = np.ascontiguousarray(np.array(C).T)     # (3, m) carrier ends, carrier frame
         self.l = np.array(l)
         self.steer = np.array(steer, bool)
         self.rack = spec.rack_direction
@@ -691,9 +692,9 @@ def _steer_twist(sol):
     N = len(sol.s)
     b = np.zeros((N, 6), dtype=sol.p.dtype)
     # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
-    d = sol.R @ c.C + sol.p[:, :, None] - c.A
-    dh = d / _norm(d, axis=1)[:, None, :]
-    b[:, :c.m] = np.where(c.steer, c.rack @ dh, 0.0)
+    for i in np.flatnonzero(c.steer):
+        d = _rotv(sol.R, c.C[..., i]) + sol.p - c.A[..., i]
+        b[:, i] = _dot(d, c.rack) / _norm(d)
     Jinv = sol.Jinv
     t = lsolve(sol.J, Jinv, b)
     spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
