@@ -236,7 +236,7 @@ def _batched_vs_exudyn(reps, missed):
     ex = ExudynFiveLink(model.spec)
     print(f"  Exudyn {exudyn.__version__}; drake_susp RunKinematicSweep(solver='batched', "
           "poses=False), K&C columns and the plant's sampled residual check included; "
-          f"best of {max(reps, 10)} interleaved runs")
+          f"best of {max(reps, 30)} interleaved runs")
     print(f"  {'points':>6}{'batched ms/pt':>15}{'drake ms/pt':>13}{'Exudyn ms/pt':>14}"
           f"{'Exudyn/batched':>16}{'target':>8}{'':>6}{'|dp| m':>10}{'|dR|':>10}")
     from drake_susp.kinematics import batched
@@ -251,7 +251,7 @@ def _batched_vs_exudyn(reps, missed):
             [lambda: RunKinematicSweep(model, travel, poses=False, solver="batched"),
              lambda: RunKinematicSweep(model, travel, poses=False, solver="drake"),
              lambda: ex.Sweep(travel),
-             lambda: batched.SolveMinimalSweep(closure, s, p0, R0)], max(reps, 10))
+             lambda: batched.SolveMinimalSweep(closure, s, p0, R0)], max(reps, 30))
         solve_only[n] = (ts, te)
         res = RunKinematicSweep(model, travel, poses=True, solver="batched")
         X = res.body_poses[model.guided]
