@@ -175,6 +175,7 @@ class MinimalClosure:
         lengths = lengths or {}
         A, C, l, self.link_of_row, steer = [], [], [], [], []
         self.rods = {}
+        self.arms = {}
         sc = None
         for link in spec.links:
             if link.type == "SS":
@@ -185,6 +186,7 @@ class MinimalClosure:
                 steer.append(link.steer)
                 self.link_of_row.append(link.name)
             elif link.type == "RS":
+                self.arms[link.name] = (link.chassis[0], link.chassis[1], link.guided[0])
                 c = hp[link.guided[0]]
                 for h in link.chassis:
                     A.append(hp[h]), C.append(c - self.origin), l.append(_norm(c - hp[h]))
@@ -249,11 +251,9 @@ class MinimalClosure:
         out.springs = []
         for i, (name, kind, _, data) in enumerate(c0.springs):
             anchor = st(lambda c: c.springs[i][2])
-            if data[0] == "carrier":
-                d = ("carrier", st(lambda c: c.springs[i][3][1]))
-            else:
-                d = ("rod", data[1], st(lambda c: c.springs[i][3][2]),
-                     st(lambda c: c.springs[i][3][3]))
+            d = (data[0],) + tuple(
+                x if isinstance(x, int) else st(lambda c: c.springs[i][3][k + 1])
+                for k, x in enumerate(data[1:]))
             out.springs.append((name, kind, anchor, d))
         out.n_variants = len(closures)
         out.stacked = True
@@ -278,8 +278,9 @@ class MinimalClosure:
         out.carrier = {k: tk(v) for k, v in self.carrier.items()}
         out.hp = {k: tk(v) for k, v in self.hp.items()}
         out.radius = {k: tk(v) for k, v in self.radius.items()}
-        out.springs = [(n, k, tk(a), (d[0], tk(d[1])) if d[0] == "carrier" else
-                        (d[0], d[1], tk(d[2]), tk(d[3]))) for n, k, a, d in self.springs]
+        out.springs = [(n, k, tk(a), (d[0],) + tuple(x if isinstance(x, int) else tk(x)
+                                                   for x in d[1:]))
+                       for n, k, a, d in self.springs]
         out.per_point = True
         return out
 
@@ -288,7 +289,9 @@ class MinimalClosure:
     # -- springs (on the carrier or on an SS rod) -------------------------
     def _springs(self):
         """(name, kind, chassis point, body, data) per spring/damper line;
-        data is the carrier point, or (rod row, R_WF, p_B) for a rod."""
+        data is the carrier point, (rod row, R_WF, p_B) for an SS rod, or
+        (apex on the carrier, hinge point, arm frame, point in it) for an RS
+        arm."""
         out = []
         spec, hp = self.spec, self.hp
         kinds = []
@@ -302,6 +305,11 @@ class MinimalClosure:
                 row, a_name, g_name = self.rods[f.body]
                 R_WF = _frame_with_z(hp[g_name] - hp[a_name])
                 data = ("rod", row, R_WF, R_WF.T @ (hp[f.point] - hp[a_name]))
+            elif f.body in self.arms:
+                h0, h1, apex = self.arms[f.body]
+                R_F = _rs_arm_frame(hp[h0], hp[h1], hp[apex])
+                data = ("arm", hp[apex] - self.origin, hp[h0], R_F,
+                        R_F.T @ (hp[f.point] - hp[h0]))
             else:
                 raise UsageError(f"{spec.source_file}: force element '{f.name}' sits on "
                                  f"'{f.body}', which the batched solver cannot place "
@@ -420,6 +428,15 @@ class MinimalClosure:
             raise AssemblyError(f"{self.spec.source_file}: design geometry cannot assemble "
                                 f"(closure residual {np.max(np.abs(F.real)):.3g} m)")
         return p[0], R[0]
+
+
+def _rs_arm_frame(P0, P1, apex):
+    """rs_arm_frame (x along the hinge, z towards the apex) for possibly
+    complex points."""
+    u = _unit(P1 - P0)
+    d = apex - P0
+    z = _unit(d - u * (d @ u))
+    return np.column_stack([u, _cross(z, u), z])
 
 
 def _frame_with_z(z):
@@ -592,7 +609,7 @@ def minimal_raw(sol):
     spec = c.spec
     R, p, tg = sol.R, sol.p, sol.tangent
     v, omega = tg[:, :3], tg[:, 3:]
-    raw = {"R": R, "origin": p, "omega": omega, "residual": sol.residual,
+    raw = {"R": R, "origin": p, "v_origin": v, "omega": omega, "residual": sol.residual,
            "rcond": sol.rcond}
 
     def carrier_point(c_B, rate=(v, omega)):
@@ -650,6 +667,23 @@ def spring_rows(sol, name):
         u = x + p - anchor
         length = _norm(u)
         g = u / length[:, None]
+    elif data[0] == "arm":
+        # the arm turns about its hinge (F's x axis) by theta, set by the apex
+        _, c_apex, P0, R_F, pS = data
+        x = _rotv(R, c_apex)
+        a = _rotTv(R_F, x + p - P0)                       # apex in F
+        rho2 = a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2]
+        rho = np.sqrt(rho2)
+        cth, sth = a[:, 2] / rho, -a[:, 1] / rho
+        py, pz = pS[..., 1], pS[..., 2]
+        r = _rotv_any(R_F, np.stack([pS[..., 0] + 0 * cth, cth * py - sth * pz,
+                                     sth * py + cth * pz], axis=1))   # S - P0
+        u = P0 + r - anchor
+        length = _norm(u)
+        axis = R_F[..., :, 0]
+        c_s = _dot(_cross(r, u / length[:, None]), axis)  # d(length)/d(theta)
+        k = _rotv_any(R_F, np.stack([0 * rho2, -a[:, 2] / rho2, a[:, 1] / rho2], axis=1))
+        g = c_s[:, None] * k
     else:
         _, row, R_WF, p_B = data
         c = sol.closure
@@ -715,9 +749,12 @@ def _steer_twist(sol):
     return omega, v + _cross(omega, x)
 
 
-def minimal_columns(sol):
+def minimal_columns(sol, params=None):
     """K&C columns of a MinimalSweep whose first point is the design pose
-    (parameter 0), through the plant route's column code."""
+    (parameter 0), through the plant route's column code.  ``params``: the
+    sweep parameters of the points, for the columns the plant route takes
+    from finite differences over the sweep (wheel rate); without them (the
+    studies) those columns are left out."""
     from drake_susp.kinematics import sweep as ks
     c = sol.closure
     raw = minimal_raw(sol)
@@ -725,14 +762,14 @@ def minimal_columns(sol):
     spec = c.spec
     ref = 0 if sol.variant is None else sol.variant * sol.n_points
     if spec.template == "rigid_axle":
-        return ks._axle_columns(raw, spec.guided.wheels, ref)
-    wheels = tuple(type(w)(w.side, w.sigma, w.center_point, w.center, w.spin_axis,
-                           c.radius[w.side]) for w in spec.guided.wheels)
-    view = SimpleNamespace(guided=SimpleNamespace(wheels=wheels, kingpin=spec.guided.kingpin,
-                                                  name=spec.guided.name),
-                           point=lambda n: c.hp[n])
+        return ks._axle_columns(raw, spec.guided.wheels, c.mode, ref)
+    import dataclasses
+    wheels = tuple(dataclasses.replace(w, loaded_radius=c.radius[w.side])
+                   for w in spec.guided.wheels)
+    view = dataclasses.replace(spec, hardpoints=c.hp,
+                               guided=dataclasses.replace(spec.guided, wheels=wheels))
     return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False,
-                              ref=ref)
+                              params=params, ref=ref)
 
 
 # -- the plant route's bookkeeping: q, sampled residuals ----------------------
@@ -827,7 +864,8 @@ def _plant_map(model):
 def design_pose(model, options):
     """The plant's assembled design pose (DOF checked) as (p, R, q0) of the
     guided body."""
-    q0, report = model.Assemble(options)
+    from drake_susp.kinematics.assembly import AssembleModel
+    q0, report = AssembleModel(model, options)
     plant, ctx = model.plant, model.context
     plant.SetPositions(ctx, q0)
     X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
@@ -854,7 +892,8 @@ _CLOSURES = {}
 def _plant_closure(model):
     c = _CLOSURES.get(id(model))
     if c is None or c[0] is not model:
-        c = _CLOSURES[id(model)] = (model, model.MakeClosure([]))
+        from drake_susp.kinematics.assembly import MakeClosure
+        c = _CLOSURES[id(model)] = (model, MakeClosure(model))
     return c[1]
 
 
@@ -876,8 +915,8 @@ def batched_applies(model, mode, heave=0.0):
     if model.route != "builder" or mode not in BATCHED_MODES or heave:
         return False
     spec = model.spec
-    rods = {l.name for l in spec.links if l.type == "SS"}
-    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in rods
+    links = {l.name for l in spec.links if l.type in ("SS", "RS")}
+    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
                for f in spec.force_elements)
 
 
@@ -893,8 +932,8 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     options = options or SolveOptions()
     if mode not in BATCHED_MODES:
         raise UsageError(f"the batched solver does not handle mode '{mode}'")
+    p0, R0, q0, report = design_pose(model, options)      # the plant checks the DOF
     closure = _problem(model, mode)
-    p0, R0, q0, report = design_pose(model, options)
     values = np.asarray(values, float)
     if not np.all(np.isfinite(values)):
         raise ValueError("sweep values must be finite numbers")
@@ -905,7 +944,7 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
         i = int(np.flatnonzero(flagged)[0])
         raise AssemblyError(f"batched solve did not converge at parameter {s[i]:g}",
                             travel=s[i])
-    cols = minimal_columns(sol)
+    cols = minimal_columns(sol, s)
     scale = _DEG if mode == "roll" else 1e3
     parameter = _PARAMETER.get(mode, "travel_mm")
     columns = {parameter: values * scale}
@@ -920,4 +959,6 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     body_poses = _Probe.body_poses(SimpleNamespace(model=model), q) if poses else {}
     return KinematicSweepResult(model.spec.name, mode, parameter, columns, q, body_poses,
                                 float(np.max(sol.residual[1:])), report,
-                                np.full(len(values), sol.iterations), "batched", checked)
+                                np.full(len(values), sol.iterations),
+                                template=model.spec.template, solver="batched",
+                                plant_residuals_m=checked)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from drake_susp.core.linalg import lu_factor, lu_rcond, lu_solve
 
-from drake_susp.core.errors import AssemblyError, SingularConfigurationError
+from drake_susp.core.errors import AssemblyError, SingularConfigurationError, UsageError
 from drake_susp.kinematics.position import LeastSquaresPose, SolveOptions, SolvePose
 
 __all__ = ["PosePoint", "March"]
@@ -48,7 +48,7 @@ def March(closure, q0, params, targets_of, dtargets, options=SolveOptions(),
     ``params``."""
     params = np.asarray(params, float)
     if not np.all(np.isfinite(params)):
-        raise ValueError("sweep values must be finite numbers")
+        raise UsageError("sweep values must be finite numbers")
     order = np.argsort(params)
     pos = [i for i in order if params[i] >= 0]
     neg = [i for i in order[::-1] if params[i] < 0]
@@ -95,7 +95,10 @@ def _advance(closure, prev, point, p_target, targets_of, dtargets, options, desc
         h = remaining if abs(h) >= abs(remaining) else h
         p = p_target if h == remaining else point.param + h
         dv = point.tangent * h
-        if prev is not None and prev.param != point.param:
+        # second-order predictor only from a step comparable to this one: two
+        # (nearly) coinciding samples, e.g. the repeated travels of a sine, give a
+        # roundoff "curvature" that can throw the guess onto another branch
+        if prev is not None and abs(point.param - prev.param) > 1e-3 * abs(h):
             curv = (point.tangent - prev.tangent) / (point.param - prev.param)
             dv = dv + 0.5 * curv * h * h
         q_guess = closure.step(point.q, dv)

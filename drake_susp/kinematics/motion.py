@@ -19,6 +19,7 @@ from drake_susp.kinematics.closure import AXIS_POINTS, axes_rate
 from drake_susp.kinematics.continuation import March
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import MakeTravelProblem
+from drake_susp.core.errors import UsageError
 
 __all__ = ["MotionResult", "RunMotionAnalysis", "sinusoidal_travel"]
 
@@ -48,6 +49,28 @@ class MotionResult:
     vdot: np.ndarray
     max_residual_m: float
 
+    @property
+    def columns(self):
+        """The result as a table: column name -> (N,) array, units in the
+        names: ``t_s``, ``travel_mm``, ``travel_rate_mps``,
+        ``travel_accel_mps2``; per point ``<body>__<point>_v{x,y,z}_mps``
+        and ``_a{x,y,z}_mps2`` (world axes); ``omega_{x,y,z}_radps`` and
+        ``alpha_{x,y,z}_radps2`` of the guided body."""
+        cols = {"t_s": self.t_s, "travel_mm": self.travel_m * 1e3,
+                "travel_rate_mps": self.travel_rate_mps,
+                "travel_accel_mps2": self.travel_accel_mps2}
+        for k, name in enumerate(self.point_names):
+            label = name.replace("/", "__")
+            for j, ax in enumerate("xyz"):
+                cols[f"{label}_v{ax}_mps"] = self.v_mps[:, k, j]
+            for j, ax in enumerate("xyz"):
+                cols[f"{label}_a{ax}_mps2"] = self.a_mps2[:, k, j]
+        for j, ax in enumerate("xyz"):
+            cols[f"omega_{ax}_radps"] = self.omega_radps[:, j]
+        for j, ax in enumerate("xyz"):
+            cols[f"alpha_{ax}_radps2"] = self.alpha_radps2[:, j]
+        return cols
+
     def point(self, label):
         """(p, v, a) arrays (N, 3) of point 'body/point'."""
         i = self.point_names.index(label)
@@ -62,28 +85,32 @@ def sinusoidal_travel(t, amplitude, omega):
             -amplitude * omega ** 2 * np.sin(omega * t))
 
 
-def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOptions()):
+def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOptions(),
+                      points=True):
     """Velocity and acceleration analysis of ``model`` (SuspensionModel)
     along the travel history z(t) [m] with rates zd [m/s] and zdd [m/s^2].
     For a rigid axle ``mode`` sets how the two wheels follow z (parallel,
-    opposite, single).  Returns a :class:`MotionResult`."""
+    opposite, single).  With ``points=False`` only the plant states q, v,
+    vdot are computed (no named points, no angular rates: ``point_names``
+    is empty and those arrays are empty).  Returns a :class:`MotionResult`."""
     if mode not in ("parallel", "opposite", "single"):
-        raise ValueError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
+        raise UsageError(f"motion analysis takes wheel travel; mode '{mode}' is not one of "
                          "parallel, opposite, single")
     t, z, zd, zdd = (np.asarray(a, float) for a in (t, z, zd, zdd))
     if not all(np.all(np.isfinite(a)) for a in (t, z, zd, zdd)):
-        raise ValueError("the travel history contains non-finite values")
+        raise UsageError("the travel history contains non-finite values")
     tp = MakeTravelProblem(model, mode, options)
     closure, drivers, gains = tp.closure, tp.drivers, tp.gains
     kin = closure.kin
-    kin.points(model.guided, oriented=True)
     labels = []
-    for body, pts in model.body_points.items():
-        if body == "ground":
-            continue
-        for name, p_B in pts.items():
-            kin.points(body).add(name, p_B)
-            labels.append((body, name))
+    if points:
+        kin.points(model.guided, oriented=True)
+        for body, pts in model.body_points.items():
+            if body == "ground":
+                continue
+            for name, p_B in pts.items():
+                kin.points(body).add(name, p_B)
+                labels.append((body, name))
     nc, nd = closure.n_constraints, len(drivers)
     samples = March(closure, tp.q0, z, tp.targets_of, tp.dtargets, options, tp.describe,
                     capture=lambda pt: pt)
@@ -91,17 +118,18 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
     world = plant.world_frame()
     g = model.guided
     cols = [kin.gid(b, n) for b, n in labels]
-    axes = [kin.gid(g, n) for n in AXIS_POINTS]
+    axes = [kin.gid(g, n) for n in AXIS_POINTS] if points else None
     driver_cols = [kin.gid(d.body, d.point) for d in drivers]
     N, K = len(samples), len(labels)
     out = {k: np.empty((N, K, 3)) for k in ("p", "v", "a")}
-    omega, alpha = np.empty((N, 3)), np.empty((N, 3))
+    omega, alpha = (np.empty((N, 3)), np.empty((N, 3))) if points else (np.empty((0, 3)),) * 2
     qs, vs, vds = (np.empty((N, plant.num_positions())), np.empty((N, plant.num_velocities())),
                    np.empty((N, plant.num_velocities())))
     residual = 0.0
     for n, s in enumerate(samples):
         plant.SetPositions(ctx, s.q)
-        kin.update()
+        if points:
+            kin.update()
         rhs = np.zeros(closure.n_rows)
         rhs[nc:nc + nd] = gains * zd[n]
         v = lu_solve(s.lu, rhs)
@@ -112,6 +140,10 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         rhs_a[:nc] = -closure.closure_rows(bias)
         rhs_a[nc:nc + nd] = gains * zdd[n] - bias[2, driver_cols]
         vdot = lu_solve(s.lu, rhs_a)
+        qs[n], vs[n], vds[n] = s.q, v, vdot
+        residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
+        if not points:
+            continue
         P = kin.P
         V = (kin.J @ v).reshape(-1, 3)
         A = (kin.J @ vdot).reshape(-1, 3) + bias.T
@@ -121,8 +153,6 @@ def RunMotionAnalysis(model, t, z, zd, zdd, mode="parallel", options=SolveOption
         omega[n] = w
         centripetal = [np.zeros(3)] + [np.cross(w, np.cross(w, R[:, k])) for k in range(3)]
         alpha[n] = axes_rate(R, [A[i] - c for i, c in zip(axes, centripetal)])
-        qs[n], vs[n], vds[n] = s.q, v, vdot
-        residual = max(residual, float(np.max(np.abs(s.r[:nc]))))
     plant.SetVelocities(ctx, np.zeros(plant.num_velocities()))    # leave the context at rest
     return MotionResult(t, z, zd, zdd, [f"{b}/{n}" for b, n in labels], out["p"],
                         out["v"], out["a"], omega, alpha, qs, vs, vds, residual)

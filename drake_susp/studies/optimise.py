@@ -44,13 +44,21 @@ __all__ = ["Objective", "Constraint", "parse_objective", "parse_constraint",
 _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 
 
+_UNITS = ("deg", "mm", "deg_per_mm", "percent", "N", "N_per_mm", "Nm_per_deg")
+
+
 def _column(columns, stem, where):
-    if stem in columns:
+    """The K&C column ``stem`` names: itself, or the one column that is the
+    stem plus a unit (``toe`` -> ``toe_deg``)."""
+    names = [c for c in columns if not c.startswith("_")]
+    if stem in names:
         return stem
-    match = [c for c in columns if c.startswith(stem + "_")]
+    match = [c for c in names if c.startswith(stem + "_")]
+    if len(match) > 1:
+        match = [c for c in match if c[len(stem) + 1:] in _UNITS]
     if len(match) != 1:
         raise UsageError(f"{where}: '{stem}' names no single K&C column (columns: "
-                         f"{', '.join(columns)})")
+                         f"{', '.join(names)})")
     return match[0]
 
 

@@ -17,7 +17,8 @@ CASES = [(n, "parallel") for n in shipped_models() if not n.startswith("axle")] 
     [("axle_2s1c", m) for m in ("parallel", "opposite", "single", "heave", "roll")]
 #: Instant centres go to infinity where the screw axis turns parallel to
 #: the section plane; they are compared relative to their distance.
-IC_COLUMNS = ("fvic_y_mm", "fvic_z_mm", "svic_x_mm", "svic_z_mm")
+IC_COLUMNS = ("fvic_y_mm", "fvic_z_mm", "svic_x_mm", "svic_z_mm", "fv_swing_arm_mm",
+              "sv_swing_arm_mm")
 #: Not K&C: the condition number is that of each route's own Jacobian, the
 #: residual each route's own closure measure.
 OWN = ("jacobian_rcond", "residual_m")
@@ -37,6 +38,8 @@ def _values(mode, n):
 def _tolerance(column, x):
     if column in IC_COLUMNS:
         return 1e-9 + 1e-11 * np.abs(x)
+    if "_N" in column:                              # loads and rates: relative
+        return 1e-10 * (1.0 + np.abs(x))
     if column.endswith("_mm"):
         return 1e-9                                  # 1e-12 m
     return 1e-10                                     # deg, deg/mm, mm/mm

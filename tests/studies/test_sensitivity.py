@@ -59,7 +59,8 @@ def test_rigid_translation_changes_no_angle(case):
             scale = np.abs(D).max() + 1.0
             if (col, axis) == ("roll_centre_height_mm", "y"):
                 continue                   # measured at the vehicle centre plane y = 0
-            follows = (col, axis) in (("fvic_y_mm", "y"), ("svic_x_mm", "x"))
+            follows = (col, axis) in (("fvic_y_mm", "y"), ("svic_x_mm", "x"),
+                                      ("roll_centre_y_mm", "y"))
             expected = 1e3 if follows else 0.0           # mm per m
             np.testing.assert_allclose(total[np.isfinite(total)], expected,
                                        atol=1e-9 * scale, err_msg=f"{col} along {axis}")
