@@ -70,8 +70,11 @@ def _cross(a, b, axis=-1):
 
 
 def _rotv(R, v):
-    """R v for (N,3,3) R and a (3,) or per-point (N,3) v."""
-    return R @ v if v.ndim == 1 else (R @ v[:, :, None])[:, :, 0]
+    """R v for (N,3,3) R and a (3,) or per-point (N,3) v (one 2-D product
+    for a shared v: numpy's batched matmul of 3x3 blocks is ~15x slower)."""
+    if v.ndim == 1:
+        return (R.reshape(-1, 3) @ v).reshape(-1, 3)
+    return R[:, :, 0] * v[:, :1] + R[:, :, 1] * v[:, 1:2] + R[:, :, 2] * v[:, 2:]
 
 
 def _rotTv(R, v):
@@ -328,7 +331,10 @@ class MinimalClosure:
         poses (p (N,3), R (N,3,3)); ``targets`` (N, n_drivers)."""
         N = p.shape[0]
         dt = np.result_type(p, R, self.A)
-        RC = R @ self._Call                              # (N, 3, K)
+        if self._Call.ndim == 2:                         # one 2-D product (see _rotv)
+            RC = (R.reshape(-1, 3) @ self._Call).reshape(N, 3, -1)   # (N, 3, K)
+        else:
+            RC = R @ self._Call
         m = self.m
         RCc = RC[:, :, :m]
         d = RCc + p[:, :, None] - self.A
@@ -803,7 +809,8 @@ class _PlantMap:
             # all SS rods at once; the rack (locked at 0) is world-aligned, so
             # X_PF is X_WF for a rod on it too
             rows = [c.rods[j.child][0] for j, _ in rods]
-            u = R @ c.C[:, rows].real + p[:, :, None] - c.A[:, rows].real     # (N, 3, k)
+            u = (R.reshape(-1, 3) @ c.C[:, rows].real).reshape(N, 3, -1) \
+                + p[:, :, None] - c.A[:, rows].real                             # (N, 3, k)
             u = u / _norm(u, axis=1)[:, None, :]
             R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
             uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(rows))], axis=1)  # (N,k,3)
