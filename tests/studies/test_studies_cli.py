@@ -89,3 +89,24 @@ def test_optimise_bad_input(tmp_path, capsys):
                            "--constraint", "camber_gain_deg_per_mm@3~10%"],
            "is not a sweep point")
     assert not (tmp_path / "o").exists()
+
+
+def test_optimise_keeps_a_link_length_bound():
+    """Bump steer is cut by moving the tie-rod chassis point, but the tie
+    rod may not shorten by more than 1 mm: the optimum sits on that
+    bound, at a higher objective than the free optimum's."""
+    from drake_susp.studies.optimise import OptimiseHardpoints
+    from drake_susp.suspension.loader import load_suspension
+    spec = load_suspension("five_link")
+    travel = np.linspace(-0.06, 0.06, 7)
+    free = OptimiseHardpoints(spec, travel, ["tierod_chassis.y=-20:20", "tierod_chassis.z=-20:20"],
+                              ["toe_rms:1"])
+    base = free.link_lengths["tierod"][0]
+    assert base - free.link_lengths["tierod"][1] > 1e-3         # the free optimum shortens it
+    held = OptimiseHardpoints(spec, travel, ["tierod_chassis.y=-20:20", "tierod_chassis.z=-20:20"],
+                              ["toe_rms:1"], [f"tierod.length={(base - 1e-3) * 1e3}:"
+                                              f"{(base + 1e-3) * 1e3}"])
+    after = held.link_lengths["tierod"][1]
+    assert after >= base - 1e-3 - 1e-9
+    assert abs(after - (base - 1e-3)) < 1e-6                   # active
+    assert free.objective_after < held.objective_after < held.objective_before
