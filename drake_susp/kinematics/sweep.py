@@ -22,12 +22,15 @@ from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
 from drake_susp.core.errors import UsageError
 
-__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
+__all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES", "SOLVERS"]
 
 SWEEP_MODES = TRAVEL_MODES
 #: The parameter column of each sweep mode (default travel_mm).
 _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
+#: 'batched': the minimal-coordinate solver where it applies (else the plant
+#: route); 'drake': always the plant's Newton continuation.
+SOLVERS = ("batched", "drake")
 #: The column an axle sweep is plotted against, by mode (default left_travel_mm).
 _AXLE_PLOT_AXIS = {"roll": "roll_deg", "opposite": "roll_deg", "heave": "heave_mm"}
 
@@ -42,7 +45,11 @@ class KinematicSweepResult:
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
     parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``).
-    ``template``: the suspension template (``rigid_axle`` or a corner's)."""
+    ``template``: the suspension template (``rigid_axle`` or a corner's).
+    ``solver``: 'batched' (minimal coordinates, :mod:`.batched`; then
+    ``jacobian_rcond`` is that of the 6x6 minimal Jacobian and
+    ``plant_residuals_m`` maps the points the plant rechecked to their
+    residuals) or 'drake' (the plant's Newton continuation)."""
     model: str
     mode: str
     parameter: str
@@ -53,6 +60,8 @@ class KinematicSweepResult:
     assembly: object
     iterations: np.ndarray = field(default=None)
     template: str = None
+    solver: str = "drake"
+    plant_residuals_m: dict = field(default=None)
 
     @property
     def is_axle(self):
@@ -70,14 +79,36 @@ class KinematicSweepResult:
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
-                      poses=True, heave=0.0):
+                      poses=True, heave=0.0, solver="batched"):
     """Sweep ``model`` (a SuspensionModel) over ``values``.
 
     ``values``: wheel travel [m] (modes parallel/opposite/single), axle
     roll phi_X [rad] (mode 'roll', at the axle-centre height ``heave`` [m]
     above design) or axle-centre heave [m] at zero roll (mode 'heave').
     Returns a :class:`KinematicSweepResult`; displacements are measured
-    from the design pose."""
+    from the design pose.
+
+    ``solver`` 'batched' (default) solves every point at once in the guided
+    body's pose (:mod:`drake_susp.kinematics.batched`, the plant checking
+    the DOF and a sample of residuals); modes or models it does not handle
+    (steer sweeps, a heaved roll sweep, parsed SDFormat models) and any
+    point it cannot converge go to the plant route, 'drake', which
+    explains failures (which link, what travel)."""
+    if solver not in SOLVERS:
+        raise UsageError(f"solver '{solver}' is not one of {SOLVERS}")
+    if solver == "batched":
+        from drake_susp.core.errors import AssemblyError
+        from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
+        if batched_applies(model, mode, heave):
+            try:
+                result = RunBatchedSweep(model, values, mode, options, poses)
+            except (AssemblyError, UsageError):
+                pass                     # the plant route explains (or solves) it
+            else:
+                if progress is not None:
+                    progress(len(result.columns[result.parameter]),
+                             len(result.columns[result.parameter]))
+                return result
     spec = model.spec
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":
@@ -261,10 +292,11 @@ class SpringLengthRow:
         return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
 
 
-def _corner_columns(raw, spec, model, steer=False, params=None):
+def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     """K&C columns of an independent corner.  In a steer sweep the tangent
     is per unit rack travel: the travel gradients, motion ratios and instant
-    centres are replaced by the steer gradients."""
+    centres are replaced by the steer gradients.  ``ref``: index of the
+    design sample displacements are measured from (or one per sample)."""
     w = spec.guided.wheels[0]
     sigma = w.sigma
     a_B = w.spin_axis          # guided body is world-aligned at design
@@ -274,7 +306,7 @@ def _corner_columns(raw, spec, model, steer=False, params=None):
     da = np.cross(omega, a)
     W = raw[f"W_{w.side}"]
     vW = raw[f"vW_{w.side}"]
-    i0 = 0
+    i0 = ref
     z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
     C = km.contact_point(W, a, z_g)
     cols = {}
@@ -295,13 +327,13 @@ def _corner_columns(raw, spec, model, steer=False, params=None):
     if gb.kingpin:
         L, U = raw["L"], raw.get("U", spec.point(gb.kingpin[1]))   # U may be on the chassis
         d = U - L
-        n = np.linalg.norm(d, axis=1)[:, None]
+        n = np.sqrt(np.sum(d * d, axis=1))[:, None]          # complex-step safe
         e = d / n
         dd = raw.get("vU", 0.0) - raw["vL"]
         de = (dd - e * np.sum(e * dd, axis=1)[:, None]) / n
     elif "omega_steer" in raw:
         point, direction, _ = km.screw_axis(raw["omega_steer"], raw["vW_steer"], W)
-        e = direction * np.sign(direction[:, 2])[:, None]
+        e = direction * np.sign(direction[:, 2].real)[:, None]
         L = point
     if e is not None:
         G = km.steer_axis_ground_point(L, e, z_g)
@@ -358,11 +390,11 @@ def _centre_columns(omega, vW, W, a, da, C, z_g, vehicle):
     tan_d = km.anti_tangent(at[vehicle.drive], vehicle.axle)
     braking, drive = ("anti_dive", "anti_lift_drive") if vehicle.axle == "front" else \
         ("anti_lift", "anti_squat")
-    cols["sv_brake_angle_deg"] = np.degrees(np.arctan(tan_b))
+    cols["sv_brake_angle_deg"] = np.arctan(tan_b) * _DEG           # complex-step safe
     cols[f"{braking}_percent"] = km.anti_percent(vehicle.share("braking"), tan_b,
                                                  vehicle.wheelbase, vehicle.cg_height)
     if vehicle.share("drive") > 0:
-        cols["sv_drive_angle_deg"] = np.degrees(np.arctan(tan_d))
+        cols["sv_drive_angle_deg"] = np.arctan(tan_d) * _DEG
         cols[f"{drive}_percent"] = km.anti_percent(vehicle.share("drive"), tan_d,
                                                    vehicle.wheelbase, vehicle.cg_height)
     return cols
@@ -399,10 +431,10 @@ def _rate_columns(raw, spec, model, C, s):
     return cols
 
 
-def _axle_columns(raw, wheels, mode=None):
+def _axle_columns(raw, wheels, mode=None, ref=0):
     R = raw["R"]
     phi_x, phi_y, phi_z = km.rpy_from_rotation(R)
-    i0 = 0
+    i0 = ref
     P = raw["origin"]
     cols = {}
     cols["roll_deg"] = phi_x * _DEG
