@@ -11,7 +11,17 @@ against a tight Drake RK5 reference (accuracy 1e-10).
 
 Targets: Drake at least 20x real time and at least as fast as solve_ivp.
 
+Quarter-car part: the five-link quarter car (SDF-loaded linkage, 5 ball
+constraints on a discrete SAP plant, shared thin-disc tyre, road from a
+TrajectorySource, 1 kHz loggers) at dt = 1 ms on the issue's sine road
+(40 mm, 5 m, 10 m/s), 5 s; real-time factor = simulated / wall time of
+Simulator.AdvanceTo, best of 3, with the same plant with a C++ spring for
+the tyre, dropped 5 mm, as the in-process baseline. Target >= 5x (stretch
+20x). Rear-axle part: Alexandru's model on the 80 mm bump at 20 km/h,
+dt = 1 ms; target >= 2x.
+
     python benchmarks/dynamics.py [--repeats 5] [--duration 5] [--full]
+        [--parts ride,quarter_car,rear_axle]
 """
 
 import argparse
@@ -106,13 +116,107 @@ def ride_benchmark(repeats=5, duration=5.0, full=False):
     return missed
 
 
+QUARTER_CAR_TARGET = 5.0
+QUARTER_CAR_STRETCH = 20.0
+
+
+def _best_rtf(diagram, duration, repeats, prepare=None):
+    from pydrake.systems.analysis import Simulator
+
+    if isinstance(diagram, tuple):
+        diagram, prepare = diagram
+    best = 0.0
+    for _ in range(repeats):
+        sim = Simulator(diagram)
+        if prepare is not None:
+            prepare(sim.get_mutable_context())
+        sim.Initialize()
+        t0 = time.perf_counter()
+        sim.AdvanceTo(duration)
+        best = max(best, duration / (time.perf_counter() - t0))
+    return best
+
+
+def _cpp_spring_baseline(rig):
+    """The rig's plant alone with the tyre replaced by a C++ vertical
+    LinearSpringDamper (to a world point 50 m below the wheel centre, same
+    rate), started 5 mm high so SAP works as hard as on a road: the cost of
+    the plant's step without the Python tyre and the road source."""
+    from pydrake.multibody.tree import LinearSpringDamper
+    from pydrake.systems.framework import DiagramBuilder
+
+    from drake_susp.dynamics.quarter_car import _parse, lifted_positions
+
+    ctx = rig.plant.CreateDefaultContext()
+    p_WW = rig.plant.EvalBodyPoseInWorld(ctx, rig.plant.GetBodyByName(rig.tyre.body)) \
+        @ rig.tyre.p_BW
+    builder = DiagramBuilder()
+    plant = _parse(builder, rig.sdf_text, rig.time_step, finalize=False)
+    plant.AddForceElement(LinearSpringDamper(
+        plant.world_body(), p_WW - [0.0, 0.0, 50.0], plant.GetBodyByName(rig.tyre.body),
+        rig.tyre.p_BW, 50.0 + rig.wheel_load_N / rig.tyre.k, rig.tyre.k, rig.tyre.c))
+    plant.Finalize()
+    diagram = builder.Build()
+    return diagram, lambda ctx: plant.SetPositions(
+        plant.GetMyMutableContextFromRoot(ctx), lifted_positions(plant, rig.q0, 0.005))
+
+
+def quarter_car_part(repeats=3, duration=5.0):
+    """Print the five-link quarter car's real-time factor; returns the
+    missed targets."""
+    from drake_susp.dynamics.quarter_car import MakeQuarterCarDiagram
+
+    rig = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
+                                speed_mps=10.0, duration_s=duration, time_step=1e-3)
+    rtf = _best_rtf(rig.diagram, duration, repeats)
+    base = _best_rtf(_cpp_spring_baseline(rig), duration, repeats)
+    ok = rtf >= QUARTER_CAR_TARGET
+    print(f"quarter car five_link (dt 1 ms, {rig.plant.num_constraints()} ball constraints "
+          f"({3 * rig.plant.num_constraints()} rows), "
+          f"{rig.plant.num_velocities()} velocities), {duration:g} s simulated, best of "
+          f"{repeats}:")
+    print(f"  rig (tyre, road, loggers): {rtf:6.2f}x real time   target >= "
+          f"{QUARTER_CAR_TARGET:g}x: {'PASS' if ok else 'FAIL'}   stretch {QUARTER_CAR_STRETCH:g}x:"
+          f" {'PASS' if rtf >= QUARTER_CAR_STRETCH else 'FAIL'}")
+    print(f"  baseline, the same plant with a C++ spring for the tyre, dropped 5 mm: "
+          f"{base:6.2f}x real time (rig / baseline = {rtf / base:.2f}; load average "
+          f"{os.getloadavg()[0]:.2f})")
+    return [] if ok else [f"quarter car real-time factor {rtf:.2f} < {QUARTER_CAR_TARGET:g}"]
+
+
+REAR_AXLE_TARGET = 2.0
+
+
+def rear_axle_part(repeats=3, duration=3.0):
+    """Print the rear-axle ride model's real-time factor on Alexandru's
+    bump (dt = 1 ms); returns the missed targets."""
+    from drake_susp.dynamics.rear_axle import ALEXANDRU_BUMP, MakeRearAxleDiagram
+
+    model = MakeRearAxleDiagram(road=ALEXANDRU_BUMP, duration_s=duration, time_step=1e-3)
+    rtf = _best_rtf(model.diagram, duration, repeats)
+    ok = rtf >= REAR_AXLE_TARGET
+    print(f"rear axle 2S1C ({model.plant.num_velocities()} velocities, dt 1 ms, 80 mm bump at "
+          f"20 km/h), {duration:g} s simulated, best of {repeats}:")
+    print(f"  {rtf:6.2f}x real time   target >= {REAR_AXLE_TARGET:g}x: "
+          f"{'PASS' if ok else 'FAIL'}")
+    return [] if ok else [f"rear axle real-time factor {rtf:.2f} < {REAR_AXLE_TARGET:g}"]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--duration", type=float, default=5.0)
     ap.add_argument("--full", action="store_true", help="also time the nonlinear plant")
+    ap.add_argument("--parts", default="ride,quarter_car,rear_axle")
     a = ap.parse_args(argv)
-    missed = ride_benchmark(a.repeats, a.duration, a.full)
+    parts = a.parts.split(",")
+    missed = []
+    if "ride" in parts:
+        missed += ride_benchmark(a.repeats, a.duration, a.full)
+    if "quarter_car" in parts:
+        missed += quarter_car_part(repeats=min(a.repeats, 3))
+    if "rear_axle" in parts:
+        missed += rear_axle_part(repeats=min(a.repeats, 3))
     print("ALL TARGETS MET" if not missed else "TARGETS MISSED: " + "; ".join(missed))
     return 0
 

@@ -20,7 +20,7 @@ __all__ = ["main", "parse_range", "SUBCOMMANDS"]
 
 #: Subcommand modules, in help order.  A new analysis adds its name here.
 SUBCOMMANDS = ("kinematics", "describe", "motion", "modal", "compliance", "import_chrono",
-               "ride", "loads")
+               "ride", "simulate", "loads", "sensitivity", "optimise", "doe")
 
 
 def _parser():

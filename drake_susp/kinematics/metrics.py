@@ -92,8 +92,47 @@ _Z = np.array([0.0, 0.0, 1.0])
 # --------------------------------------------------------------------------
 # helpers
 # --------------------------------------------------------------------------
+def _num(x):
+    """x as a float array, or as a complex one if it is complex (the
+    formulas here are analytic, so a complex step through them gives exact
+    first derivatives; see drake_susp.studies.sensitivity)."""
+    x = np.asarray(x)
+    return x if np.iscomplexobj(x) else x.astype(float, copy=False)
+
+
+def atan2(y, x):
+    """np.arctan2, carrying the first-order imaginary part of complex-step
+    arguments (whose imaginary parts are infinitesimal)."""
+    if np.iscomplexobj(y) or np.iscomplexobj(x):
+        y, x = np.asarray(y), np.asarray(x)
+        y0, x0 = y.real, x.real
+        return np.arctan2(y0, x0) + 1j * (x0 * y.imag - y0 * x.imag) / (x0 * x0 + y0 * y0)
+    return np.arctan2(y, x)
+
+
+def _hypot(x, y):
+    if np.iscomplexobj(x) or np.iscomplexobj(y):
+        return np.sqrt(x * x + y * y)
+    return np.hypot(x, y)
+
+
+def _abs(x):
+    """|x|, for a complex-step argument the analytic continuation x sign(Re x)."""
+    return x * np.sign(x.real) if np.iscomplexobj(x) else np.abs(x)
+
+
+def _cross(a, b):
+    """a x b over the last axis (np.cross without its axis handling)."""
+    a, b = np.broadcast_arrays(a, b)
+    out = np.empty(a.shape, dtype=np.result_type(a, b))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def _vec(x, name="vector"):
-    x = np.asarray(x, dtype=float)
+    x = _num(x)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
         raise UsageError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
     return x
@@ -101,7 +140,7 @@ def _vec(x, name="vector"):
 
 def _scalar_out(x):
     """0-d arrays -> numpy scalar; everything else unchanged."""
-    x = np.asarray(x, dtype=float)
+    x = _num(x)
     return x[()] if x.ndim == 0 else x
 
 
@@ -113,11 +152,12 @@ def _sigma(sigma):
 
 
 def _dot(a, b):
-    return np.sum(a * b, axis=-1)
+    # written out: numpy's reduction over a length-3 axis costs several times more
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
 
 
 def _norm(a):
-    return np.linalg.norm(a, axis=-1)
+    return np.sqrt(_dot(a, a))
 
 
 def _unit(a):
@@ -151,7 +191,7 @@ def contact_point(W, a_hat, z_g):
     """
     W = _vec(W, "W")
     d = downward_in_plane(a_hat)
-    t = (np.asarray(z_g, dtype=float) - W[..., 2]) / d[..., 2]
+    t = (_num(z_g) - W[..., 2]) / d[..., 2]
     return W + np.asarray(t)[..., None] * d
 
 
@@ -162,7 +202,7 @@ def heading(a_hat, sigma):
     """
     a = _vec(a_hat, "a_hat")
     s = _sigma(sigma)
-    return np.asarray(s)[..., None] * _unit(np.cross(a, _Z))
+    return np.asarray(s)[..., None] * _unit(_cross(a, _Z))
 
 
 def horizontal_spin_axis(a_hat):
@@ -186,7 +226,7 @@ def camber(a_hat):
     sides because ``a_hat`` points outboard on both sides.
     """
     a = _vec(a_hat, "a_hat")
-    return _scalar_out(-np.arctan2(a[..., 2], np.hypot(a[..., 0], a[..., 1])))
+    return _scalar_out(-atan2(a[..., 2], _hypot(a[..., 0], a[..., 1])))
 
 
 def toe(a_hat, sigma):
@@ -196,7 +236,7 @@ def toe(a_hat, sigma):
     """
     a = _vec(a_hat, "a_hat")
     s = _sigma(sigma)
-    return _scalar_out(np.arctan2(a[..., 0], s * a[..., 1]))
+    return _scalar_out(atan2(a[..., 0], s * a[..., 1]))
 
 
 def caster(e_hat):
@@ -206,7 +246,7 @@ def caster(e_hat):
     angle; side independent.
     """
     e = _vec(e_hat, "e_hat")
-    return _scalar_out(np.arctan2(-e[..., 0], e[..., 2]))
+    return _scalar_out(atan2(-e[..., 0], e[..., 2]))
 
 
 def kingpin_inclination(e_hat, sigma):
@@ -214,7 +254,7 @@ def kingpin_inclination(e_hat, sigma):
     [rad], positive with the top of the axis inboard.  Front-view angle."""
     e = _vec(e_hat, "e_hat")
     s = _sigma(sigma)
-    return _scalar_out(np.arctan2(-s * e[..., 1], e[..., 2]))
+    return _scalar_out(atan2(-s * e[..., 1], e[..., 2]))
 
 
 # --------------------------------------------------------------------------
@@ -224,7 +264,7 @@ def _axis_at_height(L, e_hat, z):
     L = _vec(L, "L")
     e = _vec(e_hat, "e_hat")
     with np.errstate(invalid="ignore", divide="ignore"):
-        t = (np.asarray(z, dtype=float) - L[..., 2]) / e[..., 2]
+        t = (_num(z) - L[..., 2]) / e[..., 2]
     return L + np.asarray(t)[..., None] * e
 
 
@@ -351,15 +391,15 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     P = _vec(P, "P")
     w, v, P = np.broadcast_arrays(w, v, P)
     w2 = _dot(w, w)
-    rot = np.sqrt(w2) > omega_tol
+    rot = np.sqrt(w2).real > omega_tol
     with np.errstate(invalid="ignore", divide="ignore"):
-        point = P + np.cross(w, v) / w2[..., None]
+        point = P + _cross(w, v) / w2[..., None]
         direction = w / np.sqrt(w2)[..., None]
         pitch = _dot(w, v) / w2
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
     direction = np.where(rot[..., None], direction, vdir)
-    vnz = _norm(v) > 0
+    vnz = _norm(v).real > 0
     pitch = np.where(rot, pitch, np.where(vnz, np.inf, np.nan))
     return point, direction, _scalar_out(pitch)
 
@@ -406,7 +446,7 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
 def point_velocity(omega, v_W, W, P):
     """Velocity of the carrier point at ``P``: ``v_W + omega x (P - W)``
     (same rate unit as the twist, e.g. m per m of wheel travel)."""
-    return _vec(v_W, "v_W") + np.cross(_vec(omega, "omega"), _vec(P, "P") - _vec(W, "W"))
+    return _vec(v_W, "v_W") + _cross(_vec(omega, "omega"), _vec(P, "P") - _vec(W, "W"))
 
 
 def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
@@ -427,8 +467,8 @@ def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
     n = _norm(p)[..., None]
     u = p / n
     d, dd = -u, -(dp - u * _dot(u, dp)[..., None]) / n
-    gap = np.asarray(z_g, dtype=float) - W[..., 2]
-    dgap = np.asarray(dzg_ds, dtype=float) - v[..., 2]
+    gap = _num(z_g) - W[..., 2]
+    dgap = _num(dzg_ds) - v[..., 2]
     t = gap / d[..., 2]
     dt = (dgap * d[..., 2] - gap * dd[..., 2]) / d[..., 2] ** 2
     return v + np.asarray(dt)[..., None] * d + np.asarray(t)[..., None] * dd
@@ -459,7 +499,7 @@ def centre_line_height(C, P, z_g):
     F = _vec(P, "P")
     with np.errstate(invalid="ignore", divide="ignore"):
         z0 = C[..., 2] + (F[..., 2] - C[..., 2]) * (0.0 - C[..., 1]) / (F[..., 1] - C[..., 1])
-        h = z0 - np.asarray(z_g, dtype=float)
+        h = z0 - _num(z_g)
     return _scalar_out(np.where(np.isfinite(h), h, np.nan))
 
 
@@ -467,7 +507,7 @@ def swing_arm_lengths(C, fvic, svic):
     """Front- and side-view swing-arm lengths [m]: ``|FVIC_y - C_y|`` and
     ``|SVIC_x - C_x|`` (``nan`` where the instant centre is at infinity)."""
     C, F, S = _vec(C, "C"), _vec(fvic, "fvic"), _vec(svic, "svic")
-    return _scalar_out(np.abs(F[..., 1] - C[..., 1])), _scalar_out(np.abs(S[..., 0] - C[..., 0]))
+    return _scalar_out(_abs(F[..., 1] - C[..., 1])), _scalar_out(_abs(S[..., 0] - C[..., 0]))
 
 
 def anti_tangent(v_P, axle):
@@ -499,7 +539,7 @@ def anti_percent(share, tan_theta, wheelbase, cg_height):
     ``cg_height`` h [m] above ground.  100 % means the suspension carries the
     whole longitudinal load transfer of the axle without deflecting.
     """
-    b, t, L, h = (np.asarray(a, dtype=float) for a in (share, tan_theta, wheelbase, cg_height))
+    b, t, L, h = (_num(a) for a in (share, tan_theta, wheelbase, cg_height))
     return _scalar_out(100.0 * b * t * L / h)
 
 
@@ -562,16 +602,16 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     scipy.spatial costs 0.2-0.45 s of start-up.  Both libraries are the
     tests' reference for these functions.
     """
-    R = np.asarray(R, dtype=float)
+    R = _num(R)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
         raise UsageError(f"R must be shaped (3, 3) or (N, 3, 3), got {R.shape}")
-    cy = np.hypot(R[..., 0, 0], R[..., 1, 0])
-    phi_y = np.arctan2(-R[..., 2, 0], cy)
-    lock = cy <= gimbal_tol
-    phi_x = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
+    cy = _hypot(R[..., 0, 0], R[..., 1, 0])
+    phi_y = atan2(-R[..., 2, 0], cy)
+    lock = cy.real <= gimbal_tol
+    phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))
     # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
-    phi_z = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]),
-                     np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    phi_z = np.where(lock, atan2(-R[..., 0, 1], R[..., 1, 1]),
+                     atan2(R[..., 1, 0], R[..., 0, 0]))
     return _scalar_out(phi_x), _scalar_out(phi_y), _scalar_out(phi_z)
 
 
@@ -656,7 +696,7 @@ def anti_geometry_angle(P, svic, axle):
         dx = S[..., 0] - P[..., 0]
     else:
         raise UsageError("axle must be 'front' or 'rear'")
-    return _scalar_out(np.arctan2(S[..., 2] - P[..., 2], dx))
+    return _scalar_out(atan2(S[..., 2] - P[..., 2], dx))
 
 
 def anti_dive_percent(beta_f, theta_f, wheelbase, cg_height):
