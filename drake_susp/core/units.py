@@ -56,9 +56,9 @@ QUANTITY_LIMITS = {
     "length": 100.0,                # m; coordinates and lengths
     "mass": 1.0e6,                  # kg
     "inertia": 1.0e7,               # kg*m^2 (tensor components)
-    "stiffness": 1.0e12,            # N/m (a "rigid" bushing direction is a large stiffness)
+    "stiffness": 1.0e15,            # N/m (a "rigid" bushing direction is a large stiffness)
     "damping": 1.0e9,               # N*s/m
-    "torsional_stiffness": 1.0e12,  # N*m/rad
+    "torsional_stiffness": 1.0e15,  # N*m/rad
     "torsional_damping": 1.0e9,     # N*m*s/rad
     "acceleration": 1.0e3,          # m/s^2 (gravity)
     "force": 1.0e8,                 # N

@@ -262,7 +262,7 @@ class QuarterCarRig:
 
 
 def _preloaded_spring(springs, spec):
-    stiff = [s for s in springs if s.stiffness > 0]
+    stiff = [s for s in springs if s.is_spring]
     if len(stiff) != 1:
         raise UsageError(f"{spec.source_file}: field 'force_elements': the quarter-car rig "
                          f"preloads exactly one spring; found {len(stiff)}")
@@ -322,7 +322,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
         raise UsageError(f"{rig_spec.source_file}: field 'corner_mass': the design pose needs a "
                          f"tyre load of {W:.1f} N; the corner cannot stand on its tyre")
     L_design, _, _ = _line(probe, ctx, spring)
-    free_length = L_design - T / spring.stiffness
+    free_length = L_design - T / spring.stiffness_N_per_m
     tyre.r0 = wheel.loaded_radius + W / tyre.k
     tyre.z0 = float(C_W[2])
 
@@ -359,10 +359,10 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
         loggers[name] = sink
     diagram = builder.Build()
     rig_springs = [dataclasses.replace(
-        d, free_length=free_length if d.name == spring.name else d.free_length,
-        damping=d.damping * damper_scale) for d in springs]
+        d, free_length_m=free_length if d.name == spring.name else d.free_length_m,
+        damping_N_s_per_m=d.damping_N_s_per_m * damper_scale) for d in springs]
     return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
-                         rig_springs, spring.name, T, spring.free_length, W, tyre,
+                         rig_springs, spring.name, T, spring.free_length_m, W, tyre,
                          rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
                          road is None, road_spec, float(speed_mps), text, str(sdf_path))
 
@@ -403,7 +403,7 @@ def rig_energy(rig, plant_context, road_z=0.0):
 
 
 def mechanical_energy(plant, plant_context, springs):
-    """Kinetic + gravity + spring-damper (``springs``: SpringDamperDef list)
+    """Kinetic + gravity + spring-damper (``springs``: core.elements.SpringDamper list)
     + rpy-bushing potential energy [J] at ``plant_context``.  (Drake's
     CalcPotentialEnergy does not cover the rpy bushing.)"""
     from pydrake.math import RollPitchYaw
@@ -418,7 +418,7 @@ def mechanical_energy(plant, plant_context, springs):
             plant.EvalBodyPoseInWorld(ctx, body) @ body.default_com())[2]
     for s in springs:
         L, _, _ = _line(plant, ctx, s)
-        E += 0.5 * s.stiffness * (L - s.free_length) ** 2
+        E += 0.5 * s.stiffness_N_per_m * (L - s.free_length_m) ** 2
     for i in range(plant.num_force_elements()):
         f = plant.get_force_element(ForceElementIndex(i))
         if isinstance(f, LinearBushingRollPitchYaw):
@@ -446,7 +446,7 @@ def check_time_step(rig):
     s = rig.spring()
     ctx = rig.plant.CreateDefaultContext()
     limit = (2.0 / dt) ** 2
-    for name, k in (("tyre radial stiffness", rig.tyre.k), (f"spring '{s.name}'", s.stiffness)):
+    for name, k in (("tyre radial stiffness", rig.tyre.k), (f"spring '{s.name}'", s.stiffness_N_per_m)):
         if k / m_u > limit:
             raise UsageError(f"{rig.rig.source_file}: field 'dt': {dt:g} s is too large for the "
                              f"{name} ({k:.4g} N/m on {m_u:.3g} kg: k/m = {k / m_u:.4g} s^-2 "
@@ -591,7 +591,7 @@ def _signals(rig, simulator):
     body = plant.GetBodyByName(rig.tyre.body)
     ground = plant.GetBodyByName(GROUND)
     s = rig.spring()
-    dampers = [d for d in rig.springs if d.damping > 0]
+    dampers = [d for d in rig.springs if d.damping_N_s_per_m > 0]
     cols = {k: np.zeros(t.size) for k in LOG_COLUMNS}
     plant.SetPositions(ctx, rig.q0)
     z_b0 = plant.EvalBodyPoseInWorld(ctx, ground).translation()[2]
@@ -608,9 +608,10 @@ def _signals(rig, simulator):
         cols["body_vz_mps"][i] = vb
         cols["wheel_z_m"][i] = zw
         cols["wheel_travel_m"][i] = zw - zb
-        cols["spring_force_N"][i] = -(s.stiffness * (L - s.free_length) + s.damping * (dL @ v))
-        cols["damper_force_N"][i] = -sum(d.damping * (_line(plant, ctx, d)[2] @ v)
-                                         for d in dampers if d.stiffness == 0)
+        cols["spring_force_N"][i] = -(s.stiffness_N_per_m * (L - s.free_length_m)
+                                      + s.damping_N_s_per_m * (dL @ v))
+        cols["damper_force_N"][i] = -sum(d.damping_N_s_per_m * (_line(plant, ctx, d)[2] @ v)
+                                         for d in dampers if not d.is_spring)
         cols["road_z_m"][i] = zr
         cols["constraint_drift_m"][i] = _max_drift(rig, ctx)
         cols["energy_J"][i] = rig_energy(rig, ctx, zr)
@@ -669,7 +670,7 @@ def QuarterCarModalAnalysis(rig):
     M = B.T @ plant.CalcMassMatrix(ctx) @ B
     s = rig.spring()
     MR, dMR = spring_motion_ratio(rig.spec, s.name)
-    K_w = float(wheel_rate(s.stiffness, MR, rig.spring_tension_N, dMR))
+    K_w = float(wheel_rate(s.stiffness_N_per_m, MR, rig.spring_tension_N, dMR))
     K = np.array([[K_w, -K_w], [-K_w, K_w + rig.tyre.k]])
     w2 = np.sort(np.real(np.linalg.eigvals(np.linalg.solve(M, K))))
     return QuarterCarModes(np.sqrt(w2) / (2 * np.pi), M, K, K_w, MR, dMR)

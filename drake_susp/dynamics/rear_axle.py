@@ -45,7 +45,8 @@ from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thi
 from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
-from drake_susp.suspension.topology import GROUND, SpringDamperDef
+from drake_susp.core.elements import SpringDamper
+from drake_susp.suspension.topology import GROUND
 
 __all__ = ["RearAxleData", "load_rear_axle_data", "RearAxleModel", "MakeRearAxleDiagram",
            "RunRearAxle", "RearAxleRun", "CountDegreesOfFreedom", "REAR_AXLE_COLUMNS", "BODY",
@@ -144,7 +145,7 @@ def load_rear_axle_data(name=_DEFAULT):
 class RearAxleModel:
     """A built rear-axle Diagram: ``diagram``, ``plant``, ``spec`` (axle
     SuspensionSpec), ``data``; ``balls``; ``springs``/``dampers``
-    (SpringDamperDef, free lengths after preload); ``spring_tensions_N``
+    (core.elements.SpringDamper, free lengths after preload); ``spring_tensions_N``
     (design, negative = compression) and ``tyre_loads_N`` (left, right);
     ``statics_residual_N`` (largest generalized-force residual of the
     design equilibrium); ``wheels`` (TyreWheel list) and ``ground_z``
@@ -213,8 +214,9 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
                          joint_point=d.spherical_joint, com=d.com, inertia=I_cg)
 
     def line_defs(lines, stiffness, damping, prefix):
-        return [SpringDamperDef(f"{prefix}_{side}", BODY, p_body, axle, p_axle - origin,
-                                float(np.linalg.norm(p_body - p_axle)), stiffness, damping)
+        return [SpringDamper(f"{prefix}_{side}", BODY, p_body, axle, p_axle - origin,
+                             stiffness_N_per_m=stiffness, damping_N_s_per_m=damping,
+                             free_length_m=float(np.linalg.norm(p_body - p_axle)), role=prefix)
                 for side, p_body, p_axle in lines]
 
     springs = line_defs(d.springs, d.spring_stiffness, 0.0, "spring")
@@ -240,7 +242,7 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
     x, *_ = np.linalg.lstsq(A, b, rcond=None)
     residual = float(np.max(np.abs(A @ x - b)))
     tensions, loads = x[:2], x[2:]
-    springs = [dataclasses.replace(s, free_length=s.free_length - T / s.stiffness)
+    springs = [dataclasses.replace(s, free_length_m=s.free_length_m - T / s.stiffness_N_per_m)
                for s, T in zip(springs, tensions)]
 
     builder = DiagramBuilder()
@@ -248,8 +250,8 @@ def MakeRearAxleDiagram(data=_DEFAULT, spring_stiffness=None, road=None, speed_m
     plant.set_name("plant")
     body_A, body_B = plant.GetBodyByName(BODY), plant.GetBodyByName(axle)
     for s in springs + dampers:
-        plant.AddForceElement(LinearSpringDamper(body_A, s.p_AP, body_B, s.p_BQ, s.free_length,
-                                                 s.stiffness, s.damping))
+        plant.AddForceElement(LinearSpringDamper(body_A, s.p_AP, body_B, s.p_BQ, s.free_length_m,
+                                                 s.stiffness_N_per_m, s.damping_N_s_per_m))
     if not body_welded and d.yaw_stiffness > 0:
         from pydrake.math import RigidTransform
         from pydrake.multibody.tree import FixedOffsetFrame
@@ -444,8 +446,8 @@ def rear_axle_energy(model, plant_context, road_z=(0.0, 0.0)):
                                         z0 + zr, w.params.unloaded_radius_m).deflection_m)
         E += 0.5 * w.params.radial_stiffness_N_per_m * max(delta, 0.0) ** 2
     for s in model.stops:
-        P = _point_position(plant, plant_context, BODY, s.p_AP_A)
-        Q = _point_position(plant, plant_context, model.spec.guided.name, s.p_BQ_B)
+        P = _point_position(plant, plant_context, BODY, s.p_AP)
+        Q = _point_position(plant, plant_context, model.spec.guided.name, s.p_BQ)
         e = max(0.0, s.design_length_m - np.linalg.norm(Q - P) - s.clearance_m)
         E += 0.5 * s.stiffness_N_per_m * e ** 2 + 0.25 * s.progressive_N_per_m3 * e ** 4
     return E

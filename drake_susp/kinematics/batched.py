@@ -764,8 +764,13 @@ def minimal_columns(sol, params=None):
     from drake_susp.kinematics import sweep as ks
     c = sol.closure
     raw = minimal_raw(sol)
-    springs = [(name, "ground", anchor, None, None, kind) for name, kind, anchor, _ in c.springs]
     spec = c.spec
+    from drake_susp.core.elements import SpringDamper
+    elements = {f.name: f for f in spec.force_elements}
+    springs = [SpringDamper(name, "ground", anchor, None, None,
+                            stiffness_N_per_m=elements[name].stiffness,
+                            damping_N_s_per_m=elements[name].damping, role=elements[name].type)
+               for name, _, anchor, _ in c.springs]
     ref = 0 if sol.variant is None else sol.variant * sol.n_points
     if spec.template == "rigid_axle":
         return ks._axle_columns(raw, spec.guided.wheels, c.mode, ref)
@@ -873,7 +878,7 @@ def design_pose(model, options):
     guided body."""
     from drake_susp.kinematics.assembly import AssembleModel
     q0, report = AssembleModel(model, options)
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     plant.SetPositions(ctx, q0)
     X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
     return X[:3, 3].copy(), X[:3, :3].copy(), q0, report

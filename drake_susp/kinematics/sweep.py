@@ -256,7 +256,7 @@ class _Probe:
 
     def body_poses(self, qs):
         """World poses of the bodies that carry named points, per sample."""
-        plant, ctx = self.model.plant, self.closure.context
+        plant, ctx = self.model.plant, self.model.CreateContext()
         names = [n for n in self.model.body_points if n != "ground"]
         bodies = {n: plant.GetBodyByName(n) for n in names}
         out = {n: np.empty((len(qs), 4, 4)) for n in names}

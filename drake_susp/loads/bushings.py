@@ -50,7 +50,7 @@ def _joint_of(model, bushing, loads):
 
 def _free_twists(model, q, reaction, joint_name):
     """World twists (6, f) [w; v at the reaction point] the joint allows."""
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     if reaction.kind == "ball":
         return np.vstack([np.eye(3), np.zeros((3, 3))])
     plant.SetPositions(ctx, q)

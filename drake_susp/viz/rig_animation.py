@@ -35,8 +35,8 @@ _ROAD_PATCH_M = 0.1
 @dataclass
 class RigDrawing:
     """What to draw: ``plant`` and ``spec`` (SuspensionSpec of the linkage);
-    ``springs`` (SpringDamperDef: body_A, p_AP, body_B, p_BQ, free_length,
-    stiffness); ``wheels``: (body name, p_BW [m], spin axis in B, unloaded
+    ``springs`` (core.elements.SpringDamper: body_A, p_AP, body_B, p_BQ,
+    free_length_m, stiffness_N_per_m); ``wheels``: (body name, p_BW [m], spin axis in B, unloaded
     radius [m], design ground height [m]) per wheel; ``body_box``: (centre
     in the ground body's frame [m], size [m]) of the sprung body;
     ``q0``: design positions; ``speed_mps``."""
@@ -99,12 +99,12 @@ def WriteRigAnimationHtml(drawing, t, X, road_z, path, fps=30, title=None):
             meshcat.SetTransform(f"{_ROOT}/{body}/tyre{k}",
                                  RigidTransform(RotationMatrix.MakeFromOneVector(a_B, 2),
                                                 np.asarray(p_BW, float)))
-        elements = [(s, _SPRING if s.stiffness > 0 else _DAMPER, 0.03 if s.stiffness > 0
+        elements = [(s, _SPRING if s.is_spring else _DAMPER, 0.03 if s.is_spring
                      else 0.015) for s in drawing.springs]
         for s, rgba, r in elements:
             for end, radius in (("top", r), ("bottom", 0.6 * r)):
                 meshcat.SetObject(f"{_ROOT}/elements/{s.name}_{end}",
-                                  Cylinder(radius, 0.55 * s.free_length), rgba)
+                                  Cylinder(radius, 0.55 * s.free_length_m), rgba)
         for k in range(len(drawing.wheels)):
             for i in range(_ROAD_PATCHES):
                 meshcat.SetObject(f"{_ROOT}/road{k}/{i}", Box(_ROAD_PATCH_M, 0.3, 0.02), _ROAD)
@@ -132,7 +132,7 @@ def WriteRigAnimationHtml(drawing, t, X, road_z, path, fps=30, title=None):
                 Q = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(s.body_B)) @ s.p_BQ
                 u = (Q - P) / np.linalg.norm(Q - P)
                 R = RotationMatrix.MakeFromOneVector(u, 2)
-                h = 0.275 * s.free_length
+                h = 0.275 * s.free_length_m
                 meshcat.SetTransform(f"{_ROOT}/elements/{s.name}_top",
                                      RigidTransform(R, P + h * u), tau)
                 meshcat.SetTransform(f"{_ROOT}/elements/{s.name}_bottom",

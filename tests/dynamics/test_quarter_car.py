@@ -55,7 +55,7 @@ def test_sag_under_load_matches_wheel_rate(name):
     # The geometric term matters at this tolerance for the five-link.
     if name == "five_link":
         s = base.spring()
-        no_geometry = payload * G * (1 / (s.stiffness * modes.spring_motion_ratio ** 2)
+        no_geometry = payload * G * (1 / (s.stiffness_N_per_m * modes.spring_motion_ratio ** 2)
                                      + 1 / rig.tyre.k)
         assert abs(sag / no_geometry - 1) > abs(sag / expected - 1)
 

@@ -35,7 +35,7 @@ def _assert_same_motion(a, b):
 @pytest.mark.parametrize("name", ["five_link", "macpherson_405"])
 def test_interleaved_analyses_match_separate_runs(name):
     separate_model = MakeSuspensionModel(name)
-    sweep_alone = RunKinematicSweep(separate_model, TRAVEL, poses=True)
+    sweep_alone = RunKinematicSweep(separate_model, TRAVEL, poses=True, solver="drake")
     motion_alone = _motion(separate_model)
 
     model = MakeSuspensionModel(name)
@@ -46,9 +46,10 @@ def test_interleaved_analyses_match_separate_runs(name):
         # points of the sweep, on the same model
         if done in (3, 12):
             inner.append(_motion(model))
-            RunKinematicSweep(model, TRAVEL[::-1] * 0.5, poses=True)
+            RunKinematicSweep(model, TRAVEL[::-1] * 0.5, poses=True, solver="drake")
 
-    sweep = RunKinematicSweep(model, TRAVEL, progress=progress, poses=True)
+    # the plant route (the batched solver reports no progress)
+    sweep = RunKinematicSweep(model, TRAVEL, progress=progress, poses=True, solver="drake")
     assert len(inner) == 2
     _assert_same_sweep(sweep, sweep_alone)
     for body in sweep.body_poses:
@@ -62,7 +63,7 @@ def test_interleaved_analyses_match_separate_runs(name):
 
 def test_two_threads_on_one_model_match_separate_runs():
     model = MakeSuspensionModel("five_link")
-    sweep_alone = RunKinematicSweep(model, TRAVEL, poses=False)
+    sweep_alone = RunKinematicSweep(model, TRAVEL, poses=False, solver="drake")
     motion_alone = _motion(model)
     out, errors = {}, []
 
@@ -73,7 +74,7 @@ def test_two_threads_on_one_model_match_separate_runs():
             errors.append(exc)
 
     threads = [threading.Thread(target=run, args=("sweep", lambda: RunKinematicSweep(
-                   model, TRAVEL, poses=False))),
+                   model, TRAVEL, poses=False, solver="drake"))),
                threading.Thread(target=run, args=("motion", lambda: _motion(model)))]
     for t in threads:
         t.start()

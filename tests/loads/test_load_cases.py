@@ -124,7 +124,7 @@ def test_double_wishbone_arms_by_independent_statics():
     model = _weightless("double_wishbone")
     res = ComputeLoadCases(model, {"mixed": (-0.5, 0.7, 1.0)})
     L = res.loads
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     q0, _ = AssembleModel(model)
     plant.SetPositions(ctx, q0)
     F, C = res.contact_force_N[0, 0], L.drive_point_m[0, 0]
@@ -143,8 +143,8 @@ def test_double_wishbone_arms_by_independent_statics():
     P, Q = pos("tierod", np.zeros(3)), pos("tierod", ball["tierod"].p_AP)
     u = (Q - P) / np.linalg.norm(Q - P)
     A[:3, 6], A[3:6, 6] = -u, np.cross(Q, -u)        # tension pulls the upright to P
-    spring = next(s for s in model.springs if s[0] == "spring")
-    Hs, S = spring[2], pos("lower_control_arm", spring[4])
+    spring = next(s for s in model.springs if s.name == "spring")
+    Hs, S = spring.p_AP, pos("lower_control_arm", spring.p_BQ)
     us = (S - Hs) / np.linalg.norm(S - Hs)
     H0, H1 = (spec.point(p) for p in spec.links[1].chassis)
     e = (H1 - H0) / np.linalg.norm(H1 - H0)
