@@ -33,7 +33,7 @@ MAX_BYTES = 5 * 1024 * 1024
 #: Deepest nesting of mappings and lists accepted.
 MAX_DEPTH = 32
 #: Data kinds -> folder of the shipped files under drake_susp/data.
-DATA_KINDS = ("suspensions", "vehicles")
+DATA_KINDS = ("suspensions", "vehicles", "rigs", "rear_axle")
 #: The inheritance key, and its accepted aliases.
 INHERIT_KEY = "extends"
 INHERIT_ALIASES = ("base",)

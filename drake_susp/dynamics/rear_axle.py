@@ -27,7 +27,6 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-import yaml
 from pydrake.multibody.plant import ExternallyAppliedSpatialForceMultiplexer
 from pydrake.multibody.tree import LinearBushingRollPitchYaw, LinearSpringDamper
 from pydrake.systems.framework import DiagramBuilder
@@ -46,6 +45,7 @@ from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.core.elements import SpringDamper
+from drake_susp.core.yamlio import read_yaml
 from drake_susp.suspension.topology import GROUND
 
 __all__ = ["RearAxleData", "load_rear_axle_data", "RearAxleModel", "MakeRearAxleDiagram",
@@ -93,7 +93,7 @@ def load_rear_axle_data(name=_DEFAULT):
         path = Path(str(resources.files("drake_susp") / "data" / "rear_axle" / f"{name}.yaml"))
     if not path.is_file():
         raise SuspensionDataError(name, "file", "no such rear-axle vehicle file")
-    raw = yaml.safe_load(path.read_text())
+    raw = read_yaml(path)
 
     def get(d, key, where):
         if not isinstance(d, dict) or key not in d:

@@ -19,9 +19,9 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-import yaml
 
 from drake_susp.core.errors import SuspensionDataError
+from drake_susp.core.yamlio import read_yaml
 
 __all__ = ["RigSpec", "load_rig", "shipped_rigs"]
 
@@ -61,14 +61,7 @@ def load_rig(model):
                                       f"shipped: {', '.join(shipped_rigs())}; or pass a rig "
                                       "YAML (suspension, units, corner_mass, tyre)")
         path = Path(str(candidate))
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise SuspensionDataError(path, "file", exc.strerror) from None
-    except yaml.YAMLError as exc:
-        raise SuspensionDataError(path, "document", f"malformed YAML: {exc}") from None
-    if not isinstance(raw, dict):
-        raise SuspensionDataError(path, "document", "expected a mapping at top level")
+    raw = read_yaml(path)          # the one safe reader: mapping or a named error
     for key in raw:
         if key not in _KEYS:
             raise SuspensionDataError(path, key, f"unknown key; expected one of {sorted(_KEYS)}")
