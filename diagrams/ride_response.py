@@ -9,51 +9,67 @@ linearisation). CSV columns: t [s], the paper's coordinates [m, rad], the
 road height under each wheel [m]. Logic: drake_susp.ride.response.
 """
 
-import argparse
 import sys
 
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
+from drake_susp.cli.common import (ArgumentParser, bounded_float, bounded_int,
+                                   check_simulation_size, output_file)
 from drake_susp.core.errors import run_reporting_errors
+from drake_susp.core.interrupts import run_interruptible
 from drake_susp.core.io import atomic_output
+from drake_susp.ride.iso8608 import ISO8608_BAND
 from drake_susp.ride.response import MakeRideSimulationDiagram
 from drake_susp.core.progress import ProgressBar
 from drake_susp.core.simulate import AdvanceWithChecks
 
 
+#: Integrator steps per shortest road wavelength (1 / n_high of the ISO 8608
+#: band) and per second of vehicle dynamics: measured on kunchev_fig1 at
+#: 1e-6 accuracy, 40-80 on class C, about 220 on class H.
+STEPS_PER_WAVELENGTH = 100.0
+STEPS_PER_SECOND = 100.0
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    return run_interruptible("ride_response", run_reporting_errors, "ride_response",
+                             _parse_and_run, argv)
+
+
+def _parse_and_run(argv):
+    ap = ArgumentParser(prog="ride_response", description=__doc__.split("\n\n")[0])
     ap.add_argument("model", nargs="?", default="kunchev_fig1")
     ap.add_argument("--class", dest="road_class", default="C")
-    ap.add_argument("--speed", type=float, default=20.0)
-    ap.add_argument("--duration", type=float, default=5.0)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--speed", type=bounded_float("speed"), default=20.0)
+    ap.add_argument("--duration", type=bounded_float("duration"), default=5.0)
+    ap.add_argument("--seed", type=bounded_int(0, 2**32 - 1, "random seed"), default=0)
     ap.add_argument("--linear", action="store_true")
-    ap.add_argument("--out", default="ride_response.csv")
-    a = ap.parse_args(argv)
-    return run_reporting_errors("ride_response", run, a)
+    ap.add_argument("--out", type=output_file("csv"), default="ride_response.csv")
+    return run(ap.parse_args(argv))
+
+
+def estimated_steps(speed, duration):
+    """Rough integrator step count of a ride simulation [-]."""
+    return duration * (STEPS_PER_WAVELENGTH * ISO8608_BAND[1] * speed + STEPS_PER_SECOND)
 
 
 def run(a):
-    import math
-
-    for opt, val in (("--duration", a.duration), ("--speed", a.speed)):
-        if not (val > 0 and math.isfinite(val)):
-            raise ValueError(f"{opt} must be a finite number > 0, got {val:g}")
+    check_simulation_size(a.duration, estimated_steps(a.speed, a.duration),
+                          f"--duration {a.duration:g} s at --speed {a.speed:g} m/s")
     sim = MakeRideSimulationDiagram(a.model, a.road_class, a.speed, a.seed, linear=a.linear)
-    simulator = Simulator(sim.diagram)
-    simulator.get_mutable_integrator().set_target_accuracy(1e-6)
-    ctx = simulator.get_context()
-    AdvanceWithChecks(simulator, a.duration, a.model,
-                      progress=ProgressBar(f"{a.model} class {a.road_class} at {a.speed:g} m/s"))
-    slog = sim.state_logger.FindLog(ctx)
-    rlog = sim.road_logger.FindLog(ctx)
-    t = slog.sample_times()
-    q = slog.data()[sim.q_index, :].T
-    h = np.array([np.interp(t, rlog.sample_times(), row) for row in rlog.data()]).T
-    header = ",".join(["t"] + list(sim.coordinates) + [f"road_{w}" for w in sim.wheels])
-    with atomic_output(a.out) as tmp:
+    with atomic_output(a.out) as tmp:              # a bad path fails before the simulation
+        simulator = Simulator(sim.diagram)
+        simulator.get_mutable_integrator().set_target_accuracy(1e-6)
+        ctx = simulator.get_context()
+        AdvanceWithChecks(simulator, a.duration, a.model, progress=ProgressBar(
+            f"{a.model} class {a.road_class} at {a.speed:g} m/s"))
+        slog = sim.state_logger.FindLog(ctx)
+        rlog = sim.road_logger.FindLog(ctx)
+        t = slog.sample_times()
+        q = slog.data()[sim.q_index, :].T
+        h = np.array([np.interp(t, rlog.sample_times(), row) for row in rlog.data()]).T
+        header = ",".join(["t"] + list(sim.coordinates) + [f"road_{w}" for w in sim.wheels])
         np.savetxt(tmp, np.column_stack([t, q, h]), delimiter=",", header=header, comments="")
     print(f"wrote {a.out}: {t.size} samples, RMS z0 = "
           f"{np.sqrt(np.mean(q[:, 0] ** 2)):.4g} m")

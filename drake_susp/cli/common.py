@@ -1,38 +1,175 @@
-"""Helpers shared by the subcommand modules: range options and limits."""
+"""Helpers shared by the subcommand modules: a parser whose errors are one
+line, typed option values checked where they are parsed (finite, inside a
+named physical envelope; output paths with the right suffix), range
+options and limits."""
+
+import argparse
+import math
 
 import numpy as np
 
-__all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL"]
+from drake_susp.core.errors import UsageError
+from drake_susp.core.io import OUTPUT_SUFFIXES
+
+__all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL",
+           "ArgumentParser", "bounded_float", "bounded_int", "range_option", "output_file",
+           "ENVELOPE", "MAX_SIMULATED_S", "MAX_STEPS", "check_simulation_size"]
 
 DEFAULT_TRAVEL = "-80:80:1"
 #: Largest number of sweep or motion samples a command accepts.
 MAX_POINTS = 1_000_001
 #: Options whose value may start with '-' (a negative range start).
 RANGE_OPTIONS = ("--travel", "--roll")
+#: Longest simulated time [s] and most integrator steps a command starts
+#: (every step is logged: 1e7 steps of ~20 doubles is ~1.6 GB of log).
+MAX_SIMULATED_S = 1e5
+MAX_STEPS = 1e7
+
+#: Physical envelope of each command-line number: (low, high, unit, why).
+#: Beyond these a road-vehicle suspension model means nothing (and the
+#: numerics overflow); inside them the analyses report their own limits
+#: (reach of a linkage, divergence of a simulation) by name.
+ENVELOPE = {
+    "travel": (-500.0, 500.0, "mm", "wheel or rack travel beyond any road suspension's stroke"),
+    "heave": (-500.0, 500.0, "mm", "axle heave beyond any road suspension's stroke"),
+    "roll": (-30.0, 30.0, "deg", "rigid-axle roll past any bump stop"),
+    "amplitude": (-500.0, 500.0, "mm", "travel amplitude beyond any suspension's stroke"),
+    "omega": (0.0, 1000.0, "rad/s", "wheel motion above 160 Hz, beyond wheel hop"),
+    "duration": (1e-6, MAX_SIMULATED_S, "s", "a positive time, at most the simulation bound"),
+    "dt": (1e-6, 10.0, "s", "a positive sample interval"),
+    "speed": (0.1, 100.0, "m/s", "road-vehicle speed, 0.36 to 360 km/h"),
+}
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse parser whose errors raise :class:`UsageError` (one line,
+    exit 2 through :func:`drake_susp.core.errors.run_reporting_errors`)
+    instead of printing the usage and exiting."""
+
+    def error(self, message):
+        raise UsageError(" ".join(message.split()))
+
+
+def _number(text, kind=float):
+    if not str(text).strip():
+        raise argparse.ArgumentTypeError("empty value; expected a number")
+    try:
+        return kind(text)
+    except (ValueError, OverflowError):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not {'an integer' if kind is int else 'a number'}") from None
+
+
+def _check_envelope(value, name, text):
+    lo, hi, unit, why = ENVELOPE[name]
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number [{unit}]")
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} {unit} is outside the envelope [{lo:g}, {hi:g}] {unit} ({why})")
+
+
+def bounded_float(name):
+    """argparse ``type=`` for a finite float inside ``ENVELOPE[name]``."""
+    def parse(text):
+        value = _number(text)
+        _check_envelope(value, name, text)
+        return value
+
+    parse.__name__ = name
+    return parse
+
+
+def bounded_int(low, high, what):
+    """argparse ``type=`` for an integer in [low, high]."""
+    def parse(text):
+        value = _number(text, int)
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{value} is outside [{low}, {high}] ({what})")
+        return value
+
+    parse.__name__ = what
+    return parse
+
+
+def _range_values(text):
+    """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array; raises
+    ValueError with the reason."""
+    parts = str(text).split(":")
+    try:
+        nums = [float(p) for p in parts]
+    except ValueError:
+        raise ValueError("expected start:stop:step numbers") from None
+    if not all(np.isfinite(nums)):
+        raise ValueError("values must be finite numbers")
+    if len(nums) == 2:
+        nums.append(1.0)
+    if len(nums) != 3 or nums[2] <= 0 or nums[1] < nums[0]:
+        raise ValueError("expected start:stop:step with stop >= start and step > 0")
+    a, b, h = nums
+    span = (b - a) / h
+    if not np.isfinite(span) or span > MAX_POINTS:
+        raise ValueError(f"more than {MAX_POINTS} points")
+    n = int(np.floor(span + 1e-9)) + 1
+    if n > MAX_POINTS:
+        raise ValueError(f"{n} points is too many (at most {MAX_POINTS})")
+    return a + h * np.arange(n)
 
 
 def parse_range(text, what="travel"):
     """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array."""
-    parts = text.split(":")
     try:
-        nums = [float(p) for p in parts]
-    except ValueError:
-        raise ValueError(f"--{what} '{text}': expected start:stop:step numbers") from None
-    if not all(np.isfinite(nums)):
-        raise ValueError(f"--{what} '{text}': values must be finite numbers")
-    if len(nums) == 2:
-        nums.append(1.0)
-    if len(nums) != 3 or nums[2] <= 0 or nums[1] < nums[0]:
-        raise ValueError(f"--{what} '{text}': expected start:stop:step with stop >= start "
-                         "and step > 0")
-    a, b, h = nums
-    span = (b - a) / h
-    if not np.isfinite(span) or span > MAX_POINTS:
-        raise ValueError(f"--{what} '{text}': more than {MAX_POINTS} points")
-    n = int(np.floor(span + 1e-9)) + 1
-    if n > MAX_POINTS:
-        raise ValueError(f"--{what} '{text}': {n} points is too many")
-    return a + h * np.arange(n)
+        return _range_values(text)
+    except ValueError as exc:
+        raise UsageError(f"--{what} '{text}': {exc}") from None
+
+
+def range_option(name):
+    """argparse ``type=`` for a start:stop:step range inside ``ENVELOPE[name]``
+    (values in the option's unit)."""
+    def parse(text):
+        if not text.strip():
+            raise argparse.ArgumentTypeError("empty value; expected start:stop:step")
+        try:
+            values = _range_values(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(f"'{text}': {exc}") from None
+        for end in (values[0], values[-1]):
+            _check_envelope(float(end), name, text)
+        return values
+
+    parse.__name__ = name
+    return parse
+
+
+def output_file(fmt):
+    """argparse ``type=`` for an output path of format ``fmt`` (a key of
+    :data:`drake_susp.core.io.OUTPUT_SUFFIXES`): not empty, with a
+    matching suffix."""
+    allowed = OUTPUT_SUFFIXES[fmt]
+
+    def parse(text):
+        if not text.strip():
+            raise argparse.ArgumentTypeError(f"empty path; expected a file ending in "
+                                             f"{', '.join(allowed)}")
+        if not text.lower().endswith(allowed):
+            raise argparse.ArgumentTypeError(f"{text}: expected a file ending in "
+                                             f"{', '.join(allowed)} for {fmt} output")
+        return text
+
+    parse.__name__ = f"{fmt} file"
+    return parse
+
+
+def check_simulation_size(duration_s, steps, what):
+    """Refuse a simulation longer than :data:`MAX_SIMULATED_S` or with more
+    than :data:`MAX_STEPS` (estimated) steps, before it starts."""
+    if duration_s > MAX_SIMULATED_S:
+        raise UsageError(f"{what}: {duration_s:g} s simulated is more than the bound "
+                         f"{MAX_SIMULATED_S:g} s")
+    if steps > MAX_STEPS:
+        raise UsageError(f"{what}: about {steps:.3g} steps is more than the bound "
+                         f"{MAX_STEPS:g} steps; shorten --duration")
 
 
 def join_range_options(argv):

@@ -4,8 +4,9 @@ import time
 
 import numpy as np
 
-from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
-from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+from drake_susp.cli.common import DEFAULT_TRAVEL, bounded_float, output_file, range_option
+from drake_susp.core.errors import UsageError
+from drake_susp.core.io import staged_outputs
 
 __all__ = ["add_parser", "run"]
 
@@ -13,20 +14,22 @@ __all__ = ["add_parser", "run"]
 def add_parser(sub):
     k = sub.add_parser("kinematics", help="kinematic sweep with K&C metrics")
     k.add_argument("model", help="shipped model name or path to a hardpoint YAML file")
-    k.add_argument("--travel", default=None,
+    k.add_argument("--travel", default=None, type=range_option("travel"),
                    help=f"wheel travel start:stop:step [mm] (default {DEFAULT_TRAVEL})")
-    k.add_argument("--roll", default=None,
+    k.add_argument("--roll", default=None, type=range_option("roll"),
                    help="axle only: roll start:stop:step [deg] at constant heave")
     k.add_argument("--mode", default=None,
                    choices=["parallel", "opposite", "single", "heave", "steer"],
                    help="axle: how the two wheels follow the travel, or 'heave' of the "
                         "axle centre at zero roll; corner: 'steer' makes --travel the "
                         "steering-rack travel at design ride height (default parallel)")
-    k.add_argument("--heave", type=float, default=0.0,
+    k.add_argument("--heave", type=bounded_float("heave"), default=0.0,
                    help="axle, with --roll: axle-centre height above design [mm]")
-    k.add_argument("--csv", help="write the K&C table here")
-    k.add_argument("--plot", help="write the K&C panel figure here (PNG/SVG/PDF)")
-    k.add_argument("--html", help="write a standalone Meshcat animation here")
+    k.add_argument("--csv", type=output_file("csv"), help="write the K&C table here")
+    k.add_argument("--plot", type=output_file("image"),
+                   help="write the K&C panel figure here (PNG/SVG/PDF)")
+    k.add_argument("--html", type=output_file("html"),
+                   help="write a standalone Meshcat animation here")
     k.add_argument("--quiet", action="store_true", help="no progress bar")
     k.set_defaults(func=run)
     return k
@@ -37,24 +40,21 @@ def run(args):
     from drake_susp.core.progress import ProgressBar
     from drake_susp.kinematics.sweep import RunKinematicSweep
 
-    check_suffix(args.plot, IMAGE_SUFFIXES, "--plot")
-    check_suffix(args.html, (".html", ".htm"), "--html")
     model = MakeSuspensionModel(args.model)
     heave = 0.0
     if args.roll is not None:
         if args.travel is not None or args.mode is not None:
-            raise ValueError("--roll prescribes roll at constant heave; do not combine it "
+            raise UsageError("--roll prescribes roll at constant heave; do not combine it "
                              "with --travel or --mode")
-        mode, values = "roll", np.radians(parse_range(args.roll, "roll"))
-        if not np.isfinite(args.heave):
-            raise ValueError(f"--heave {args.heave}: expected a finite number [mm]")
+        mode, values = "roll", np.radians(args.roll)
         heave = args.heave * 1e-3
     elif args.heave:
-        raise ValueError("--heave sets the ride height of a --roll sweep; for a heave sweep "
+        raise UsageError("--heave sets the ride height of a --roll sweep; for a heave sweep "
                          "use --mode heave --travel ...")
     else:
         mode = args.mode or "parallel"
-        values = parse_range(args.travel or DEFAULT_TRAVEL) * 1e-3
+        travel = range_option("travel")(DEFAULT_TRAVEL) if args.travel is None else args.travel
+        values = travel * 1e-3
     # Stage the outputs first: a bad path fails before a long sweep.
     with staged_outputs(args.csv, args.plot, args.html) as tmp:
         t0 = time.perf_counter()

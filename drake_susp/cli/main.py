@@ -2,19 +2,20 @@
 modules and dispatches.
 
 Exit status 0 on success, 2 on bad input (one message on stderr, no
-traceback, no partial output file).  Each subcommand lives in its own module
+traceback, no partial output file); 130, 143 or 129 after SIGINT, SIGTERM
+or SIGHUP (one line ``interrupted``, staged outputs removed).  Each subcommand lives in its own module
 ``drake_susp.cli.<name>`` with ``add_parser(subparsers)``; the module imports
 only what building its parser needs, and its ``run(args)`` imports the
 analysis, so one subcommand never pays for another's imports.
 """
 
-import argparse
 import importlib
 import logging
 import sys
 
-from drake_susp.cli.common import join_range_options, parse_range
+from drake_susp.cli.common import ArgumentParser, join_range_options, parse_range
 from drake_susp.core.errors import run_reporting_errors
+from drake_susp.core.interrupts import run_interruptible
 
 __all__ = ["main", "parse_range", "SUBCOMMANDS"]
 
@@ -23,8 +24,8 @@ SUBCOMMANDS = ("kinematics", "describe", "motion", "modal")
 
 
 def _parser():
-    p = argparse.ArgumentParser(prog="drake-susp",
-                                description="Suspension kinematics and modal analysis on Drake.")
+    p = ArgumentParser(prog="drake-susp",
+                       description="Suspension kinematics and modal analysis on Drake.")
     sub = p.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS:
         importlib.import_module(f"drake_susp.cli.{name}").add_parser(sub)
@@ -35,8 +36,13 @@ def main(argv=None):
     """Entry point; returns the exit status."""
     logging.getLogger("drake").setLevel(logging.WARNING)   # quiet Meshcat's banner
     argv = sys.argv[1:] if argv is None else list(argv)
+    return run_interruptible("drake-susp", run_reporting_errors, "drake-susp", _parse_and_run,
+                             argv)
+
+
+def _parse_and_run(argv):
     args = _parser().parse_args(join_range_options(argv))
-    return run_reporting_errors("drake-susp", args.func, args)
+    return args.func(args)
 
 
 if __name__ == "__main__":

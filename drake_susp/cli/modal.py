@@ -11,18 +11,19 @@ extensions are checked first (--report .md, --json .json, --plot/--frf .png,
 .svg, .pdf, .jpg); all outputs are computed, staged to temporary files and
 renamed into place together only if every one was written, so bad input or
 an unwritable path leaves no partial output and existing files untouched.
-Bad input raises SuspensionDataError / ValueError (OSError for paths), which
+Bad input raises SuspensionDataError / UsageError (OSError for paths), which
 the top-level CLI turns into one line on stderr and exit status 2 (``main``
 here does the same when run on its own).
 """
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
-from drake_susp.core.errors import SuspensionDataError, run_reporting_errors
-from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+from drake_susp.cli.common import ArgumentParser, bounded_float, output_file
+from drake_susp.core.errors import UsageError, run_reporting_errors
+from drake_susp.core.interrupts import run_interruptible
+from drake_susp.core.io import staged_outputs
 
 __all__ = ["add_parser", "add_modal_parser", "run_modal", "main"]
 
@@ -44,27 +45,18 @@ def _add_arguments(p):
     p.add_argument("model", nargs="?", help="shipped model name or parameter file")
     p.add_argument("--compare", nargs="+", metavar="MODEL",
                    help="side-by-side table of several models")
-    p.add_argument("--report", help="write a Markdown report here")
-    p.add_argument("--json", help="write the results as JSON here")
-    p.add_argument("--plot", help="write a mode-shape plot (PNG) here")
-    p.add_argument("--frf", help="write a road-input transmissibility plot (PNG) here")
+    p.add_argument("--report", type=output_file("markdown"),
+                   help="write a Markdown report here")
+    p.add_argument("--json", type=output_file("json"), help="write the results as JSON here")
+    p.add_argument("--plot", type=output_file("image"),
+                   help="write a mode-shape plot (PNG) here")
+    p.add_argument("--frf", type=output_file("image"),
+                   help="write a road-input transmissibility plot (PNG) here")
     p.add_argument("--road-class", default="C",
                    help="ISO 8608 road class A-H for the RMS ride response (default C)")
-    p.add_argument("--speed", type=float, default=20.0,
+    p.add_argument("--speed", type=bounded_float("speed"), default=20.0,
                    help="speed for the ride response [m/s] (default 20)")
     p.add_argument("--no-ride", action="store_true", help="skip the ride response")
-
-
-_SUFFIXES = {"report": (".md", ".markdown", ".txt"), "json": (".json",),
-             "plot": IMAGE_SUFFIXES, "frf": IMAGE_SUFFIXES}
-
-
-def _check_arguments(args):
-    for opt, allowed in _SUFFIXES.items():
-        check_suffix(getattr(args, opt, None), allowed, f"--{opt}")
-    if not args.speed > 0 or args.speed == float("inf"):
-        raise SuspensionDataError("command line", "--speed",
-                                  f"must be a finite speed > 0 m/s, got {args.speed}")
 
 
 def _ride(result, args):
@@ -82,14 +74,13 @@ def run_modal(args):
     from drake_susp.vehicle.report import compare_markdown, modal_report_markdown, \
         modal_result_json
 
-    _check_arguments(args)
     if args.compare and args.model:
-        raise SuspensionDataError("command line", "model", "give MODEL or --compare, not both")
+        raise UsageError("give MODEL or --compare, not both")
     if not args.compare and not args.model:
-        raise SuspensionDataError("command line", "model", "a MODEL or --compare is required")
+        raise UsageError("a MODEL or --compare is required")
     if args.compare:
         if args.plot or args.frf:
-            raise SuspensionDataError("command line", "--plot/--frf", "not with --compare")
+            raise UsageError("--plot/--frf: not with --compare")
         results = [ComputeModes(m) for m in args.compare]
         rides = [_ride(r, args) for r in results]
         text = compare_markdown(results, rides)
@@ -140,10 +131,13 @@ def run_modal(args):
 
 def main(argv=None):
     """Stand-alone entry point (same error handling as drake_susp.cli.main)."""
-    parser = argparse.ArgumentParser(prog="drake-susp modal")
-    _add_arguments(parser)
-    args = parser.parse_args(argv)
-    return run_reporting_errors("drake-susp modal", run_modal, args)
+    def parse_and_run(argv):
+        parser = ArgumentParser(prog="drake-susp modal")
+        _add_arguments(parser)
+        return run_modal(parser.parse_args(argv))
+
+    return run_interruptible("drake-susp modal", run_reporting_errors, "drake-susp modal",
+                             parse_and_run, argv)
 
 
 if __name__ == "__main__":

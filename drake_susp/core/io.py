@@ -1,15 +1,23 @@
 """Atomic output files: write to a temporary file, then rename."""
 
 import contextlib
+import errno
 import os
-import tempfile
+import stat
 from pathlib import Path
 
+from drake_susp.core.errors import UsageError
+from drake_susp.core.interrupts import deferred_signals
+
 __all__ = ["atomic_output", "write_text_atomic", "staged_outputs", "check_suffix",
-           "IMAGE_SUFFIXES"]
+           "IMAGE_SUFFIXES", "OUTPUT_SUFFIXES"]
 
 #: File endings matplotlib writes for our figures.
 IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg")
+#: Output format -> the file endings an output of that format must have.
+OUTPUT_SUFFIXES = {"csv": (".csv",), "image": IMAGE_SUFFIXES, "html": (".html", ".htm"),
+                   "json": (".json",), "markdown": (".md", ".markdown", ".txt"),
+                   "parquet": (".parquet",), "sdf": (".sdf",)}
 
 
 @contextlib.contextmanager
@@ -38,41 +46,41 @@ def staged_outputs(*paths):
     (same directory and suffix, so writers that infer the format from the
     suffix work).  Write each output to its temporary path; the
     temporaries replace the final paths only if the block completes, so a
-    failure leaves every existing file untouched, and no new file or
-    directory behind.  Existing files keep their mode; a write-protected
-    file or a path named twice is refused up front.  ``None`` paths are
-    skipped.  (The final renames are atomic one by one, not as a group.)"""
+    failure, or SIGINT/SIGTERM/SIGHUP under
+    :func:`drake_susp.core.interrupts.run_interruptible`, leaves every
+    existing file untouched, and no new file or directory behind.
+
+    Refused up front: a path named twice, a directory, a write-protected
+    file, a special file (FIFO, device node, socket) and a path whose
+    missing directory is followed by ``..``.  A symlinked output is written
+    through: its target is replaced and the link kept.  Existing files keep
+    their mode.  ``None`` paths are skipped.  The final renames run with
+    signals deferred, so a signal cannot cut the group in half."""
     temps, keys, made = {}, {}, []
     ok = False
     try:
         for given in paths:
             if given is None:
                 continue
-            p = Path(given)
-            if p.resolve() in {t.resolve() for t in temps}:
-                raise OSError(f"cannot write {p}: the same file is named twice")
-            if p.is_dir():
-                raise OSError(f"cannot write {p}: is a directory")
-            if p.exists() and not os.access(p, os.W_OK):
-                raise OSError(f"cannot write {p}: the file is write-protected")
+            literal, p = _output_target(Path(given))
+            if p in temps:
+                raise OSError(f"cannot write {given}: the same file is named twice")
             try:
-                made.extend(_make_parents(p.parent))
-                fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=p.suffix or ".tmp",
-                                           dir=str(p.parent))
+                _make_parents(literal.parent, made)
+                tmp = _create_temp(p, temps, Path(given).suffix)
             except OSError as exc:
-                raise OSError(f"cannot write {p}: {exc.strerror}") from None
-            os.close(fd)
-            temps[p] = Path(tmp)
-            keys[str(given)] = keys[str(p)] = Path(tmp)
+                raise OSError(f"cannot write {given}: {exc.strerror or exc}") from None
+            keys[str(given)] = keys[str(Path(given))] = tmp
         yield keys
         umask = os.umask(0)
         os.umask(umask)
-        for final, tmp in temps.items():
-            # keep an existing file's mode; a new one gets the usual mode
-            mode = final.stat().st_mode & 0o7777 if final.exists() else 0o666 & ~umask
-            os.chmod(tmp, mode)
-            os.replace(tmp, final)
-        ok = True
+        with deferred_signals():
+            for final, tmp in temps.items():
+                # keep an existing file's mode; a new one gets the usual mode
+                mode = final.stat().st_mode & 0o7777 if final.exists() else 0o666 & ~umask
+                os.chmod(tmp, mode)
+                os.replace(tmp, final)
+            ok = True
     finally:
         for tmp in temps.values():
             if tmp.exists():
@@ -85,22 +93,81 @@ def staged_outputs(*paths):
                     pass
 
 
-def _make_parents(directory):
-    """Create ``directory`` and missing parents; return those created,
-    outermost first."""
-    missing = []
-    d = Path(directory)
-    while not d.exists():
-        missing.append(d)
-        d = d.parent
-    created = list(reversed(missing))      # outermost first
-    for m in created:
-        m.mkdir()
-    return created
+_SPECIAL = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+            (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def _output_target(p):
+    """(absolute ``p`` as written, the real path of the regular file that
+    writing ``p`` replaces: a symlink's target); refuse what cannot be
+    written as a regular file."""
+    if p.is_symlink():
+        try:
+            target = Path(os.path.realpath(p, strict=True))
+        except FileNotFoundError:             # dangling: create the target
+            target = Path(os.path.realpath(p))
+            if not target.parent.is_dir():
+                raise OSError(f"cannot write {p}: it is a symlink to {target}, whose "
+                              "directory does not exist") from None
+        except OSError:
+            raise OSError(f"cannot write {p}: symlink loop") from None
+    else:
+        target = Path.cwd() / p               # keeps '..' for the missing-parent check
+    real = Path(os.path.realpath(target))
+    try:
+        st = os.stat(target)
+    except FileNotFoundError:
+        return target, real
+    except OSError as exc:
+        raise OSError(f"cannot write {p}: {exc.strerror}") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise OSError(f"cannot write {p}: is a directory")
+    for test, kind in _SPECIAL:
+        if test(st.st_mode):
+            raise OSError(f"cannot write {p}: it is {kind}; outputs must be regular files")
+    if not os.access(target, os.W_OK):
+        raise OSError(f"cannot write {p}: the file is write-protected")
+    return target, real
+
+
+def _create_temp(p, temps, suffix):
+    """Create an empty hidden temporary ``.NAME.XXXXXXXX.SUFFIX`` beside
+    ``p`` and register it in ``temps`` *before* it exists, so that an
+    exception at any point leaves nothing behind.  ``suffix`` is the given
+    name's (writers infer the format from it; a symlink's target may differ)."""
+    for _ in range(100):
+        tmp = p.parent / f".{p.name}.{os.urandom(4).hex()}{suffix or '.tmp'}"
+        temps[p] = tmp
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+            return tmp
+        except FileExistsError:
+            continue
+        except BaseException:
+            del temps[p]
+            raise
+    del temps[p]
+    raise FileExistsError(errno.EEXIST, "no free temporary name")
+
+
+def _make_parents(directory, made):
+    """Create ``directory`` and its missing parents, appending each to
+    ``made`` as soon as it exists (outermost first).  A missing directory
+    followed by '..' in the path is reported as missing, not created."""
+    parts = Path(directory).parts
+    for i in range(1, len(parts) + 1):
+        d = Path(*parts[:i])
+        if parts[i - 1] == ".." or d.is_dir():
+            continue
+        if ".." in parts[i:] or d.exists():
+            raise FileNotFoundError(errno.ENOENT, f"directory {d} does not exist"
+                                    if not d.exists() else f"{d} is not a directory")
+        d.mkdir()
+        made.append(d)
 
 
 def check_suffix(path, allowed, option):
     """Refuse an output ``path`` (given with command-line ``option``) whose
     ending is not in ``allowed``; ``None`` passes."""
     if path is not None and not str(path).lower().endswith(allowed):
-        raise ValueError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
+        raise UsageError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")

@@ -10,6 +10,9 @@ class ProgressBar:
     """Callable ``(done, total)`` that redraws a one-line bar on stderr at
     most every ``interval`` seconds; silent when ``enabled`` is False."""
 
+    #: True while a bar has drawn a line it has not ended yet.
+    line_open = False
+
     def __init__(self, label, enabled=True, interval=0.2, stream=None):
         self.label = label
         self.enabled = enabled
@@ -29,6 +32,7 @@ class ProgressBar:
         bar = "#" * int(30 * frac)
         self.stream.write(f"\r{self.label} [{bar:<30}] {done}/{total} "
                           f"{now - self._start:6.2f} s")
+        ProgressBar.line_open = done < total
         if done >= total:
             self.stream.write("\n")
         self.stream.flush()
