@@ -5,6 +5,7 @@ options and limits."""
 
 import argparse
 import math
+import re
 
 import numpy as np
 
@@ -47,12 +48,14 @@ class ArgumentParser(argparse.ArgumentParser):
     instead of printing the usage and exiting."""
 
     def error(self, message):
-        raise UsageError(" ".join(message.split()))
+        # "argument --speed: '1e308' m/s is ..." -> "--speed '1e308' m/s is ..."
+        message = re.sub(r"^argument ([^:]+): ", r"\1 ", " ".join(message.split()))
+        raise UsageError(message)
 
 
 def _number(text, kind=float):
     if not str(text).strip():
-        raise argparse.ArgumentTypeError("empty value; expected a number")
+        raise argparse.ArgumentTypeError("'': empty value; expected a number")
     try:
         return kind(text)
     except (ValueError, OverflowError):
@@ -129,7 +132,7 @@ def range_option(name):
     (values in the option's unit)."""
     def parse(text):
         if not text.strip():
-            raise argparse.ArgumentTypeError("empty value; expected start:stop:step")
+            raise argparse.ArgumentTypeError("'': empty value; expected start:stop:step")
         try:
             values = _range_values(text)
         except ValueError as exc:
@@ -150,7 +153,7 @@ def output_file(fmt):
 
     def parse(text):
         if not text.strip():
-            raise argparse.ArgumentTypeError(f"empty path; expected a file ending in "
+            raise argparse.ArgumentTypeError(f"'': empty path; expected a file ending in "
                                              f"{', '.join(allowed)}")
         if not text.lower().endswith(allowed):
             raise argparse.ArgumentTypeError(f"{text}: expected a file ending in "

@@ -71,15 +71,14 @@ def run_interruptible(prog, func, *args):
         return func(*args)
     except KeyboardInterrupt as exc:
         signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
-        lead = "\n" if _progress_line_open() else ""    # finish a progress bar's line
-        print(f"{lead}{prog}: interrupted ({signal.Signals(signum).name})", file=sys.stderr)
+        _close_progress_bars()                   # the message gets its own line
+        print(f"{prog}: interrupted ({signal.Signals(signum).name})", file=sys.stderr)
         return 128 + int(signum)
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
 
 
-def _progress_line_open():
-    """Whether a progress bar left the cursor mid-line on stderr."""
+def _close_progress_bars():
     from drake_susp.core.progress import ProgressBar
-    return ProgressBar.line_open
+    ProgressBar.close_all()

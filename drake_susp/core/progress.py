@@ -1,38 +1,57 @@
-"""A minimal progress reporter on stderr for long runs."""
+"""Progress of long runs on stderr, drawn by ``tqdm``."""
 
-import sys
-import time
+import weakref
 
 __all__ = ["ProgressBar"]
 
 
 class ProgressBar:
-    """Callable ``(done, total)`` that redraws a one-line bar on stderr at
-    most every ``interval`` seconds; silent when ``enabled`` is False."""
+    """Callable ``progress(done, total)`` for the analyses' ``progress=``
+    argument, drawn as a ``tqdm`` bar on ``stream`` (default stderr) redrawn
+    at most every ``interval`` seconds.  Silent, and ``tqdm`` not even
+    imported (35 ms), when ``enabled`` is False (``--quiet``).  The bar
+    closes when ``done`` reaches ``total``, or on :meth:`close`."""
 
-    #: True while a bar has drawn a line it has not ended yet.
-    line_open = False
+    #: Bars drawn and not closed yet (see :meth:`close_all`).
+    _open = weakref.WeakSet()
 
     def __init__(self, label, enabled=True, interval=0.2, stream=None):
         self.label = label
         self.enabled = enabled
         self.interval = interval
-        self.stream = stream or sys.stderr
-        self._last = 0.0
-        self._start = time.perf_counter()
+        self.stream = stream
+        self._bar = None
 
     def __call__(self, done, total):
         if not self.enabled:
             return
-        now = time.perf_counter()
-        if done < total and now - self._last < self.interval:
-            return
-        self._last = now
-        frac = done / max(total, 1)
-        bar = "#" * int(30 * frac)
-        self.stream.write(f"\r{self.label} [{bar:<30}] {done}/{total} "
-                          f"{now - self._start:6.2f} s")
-        ProgressBar.line_open = done < total
+        if self._bar is None:
+            from tqdm import tqdm
+            self._bar = tqdm(total=total, desc=self.label, file=self.stream,
+                             mininterval=self.interval, leave=True, dynamic_ncols=True)
+            ProgressBar._open.add(self)
+        if self._bar.total != total:
+            self._bar.total = total
+        self._bar.update(done - self._bar.n)
         if done >= total:
-            self.stream.write("\n")
-        self.stream.flush()
+            self.close()
+
+    def close(self):
+        """Finish the bar (idempotent); the next call starts a new one."""
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+        ProgressBar._open.discard(self)
+
+    @classmethod
+    def close_all(cls):
+        """Finish every open bar, so that a message can follow on its own line."""
+        for bar in list(cls._open):
+            bar.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False

@@ -19,6 +19,7 @@ from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_l
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
+from drake_susp.core.errors import UsageError
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES"]
 
@@ -26,6 +27,8 @@ SWEEP_MODES = TRAVEL_MODES
 #: The parameter column of each sweep mode (default travel_mm).
 _PARAMETER = {"roll": "roll_deg", "steer": "rack_travel_mm"}
 _DEG = 180.0 / np.pi
+#: The column an axle sweep is plotted against, by mode (default left_travel_mm).
+_AXLE_PLOT_AXIS = {"roll": "roll_deg", "opposite": "roll_deg", "heave": "heave_mm"}
 
 
 @dataclass
@@ -37,7 +40,8 @@ class KinematicSweepResult:
     name -> (N, 4, 4) world poses X_WB [m].  ``max_residual_m``: largest
     loop-closure residual over the sweep.  ``assembly``: the design-pose
     AssemblyReport.  ``mode``: the sweep mode.  ``parameter``: the sweep
-    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``)."""
+    parameter column (``travel_mm``, ``roll_deg`` or ``rack_travel_mm``).
+    ``template``: the suspension template (``rigid_axle`` or a corner's)."""
     model: str
     mode: str
     parameter: str
@@ -47,6 +51,21 @@ class KinematicSweepResult:
     max_residual_m: float
     assembly: object
     iterations: np.ndarray = field(default=None)
+    template: str = None
+
+    @property
+    def is_axle(self):
+        """True for a rigid-axle sweep (both wheels on one guided body)."""
+        return self.template == "rigid_axle"
+
+    @property
+    def plot_axis(self):
+        """The column a plot of this sweep draws against: the parameter of a
+        corner sweep; for an axle the roll (roll, opposite travel), the
+        axle-centre heave (heave) or the left-wheel travel (parallel, single)."""
+        if not self.is_axle:
+            return self.parameter
+        return _AXLE_PLOT_AXIS.get(self.mode, "left_travel_mm")
 
 
 def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), progress=None,
@@ -61,7 +80,7 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     spec = model.spec
     axle = spec.template == "rigid_axle"
     if heave and mode != "roll":
-        raise ValueError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
+        raise UsageError("heave= goes with mode 'roll' (a roll sweep at a heaved ride height)")
     if heave:
         check_mode(model, "roll")                        # refuse a non-axle before heaving
     q_start = _heaved_pose(model, heave, options) if heave else None
@@ -87,7 +106,8 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     body_poses = probe.body_poses(raw["q"]) if poses else {}
     return KinematicSweepResult(spec.name, mode, parameter,
                                 columns, raw["q"], body_poses,
-                                float(np.max(raw["residual"])), tp.report, raw["iterations"])
+                                float(np.max(raw["residual"])), tp.report, raw["iterations"],
+                                spec.template)
 
 
 def _heaved_pose(model, heave, options):
