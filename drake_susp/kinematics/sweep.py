@@ -31,7 +31,7 @@ _DEG = 180.0 / np.pi
 _AXLE_PLOT_AXIS = {"roll": "roll_deg", "opposite": "roll_deg", "heave": "heave_mm"}
 
 
-@dataclass
+@dataclass(frozen=True)
 class KinematicSweepResult:
     """Result of a kinematic sweep.
 
@@ -145,8 +145,8 @@ class _Probe:
                     kin.points(g).add(name, cp[name])
         if gb.track_alteration_point:
             kin.points(g).add(gb.track_alteration_point, cp[gb.track_alteration_point])
-        for name, bA, pA, bB, pB, kind in model.springs:
-            kin.points(bB).add(f"{name}_end", pB)
+        for s in model.springs:
+            kin.points(s.body_B).add(f"{s.name}_end", s.p_BQ)
         self.rack_rhs = None
         if model.rack_index is not None and not gb.kingpin:
             self.rack_rhs = np.zeros(closure.n_rows)
@@ -212,18 +212,18 @@ class _Probe:
             out["omega_steer"] = axes_rate(R, [vel(g, n, "V_steer")
                                             for n in AXIS_POINTS])
             out["vW_steer"] = vel(g, w.center_point, "V_steer")
-        for name, bA, pA, bB, pB, kind in self.model.springs:
-            u = pos(bB, f"{name}_end") - pA
+        for s in self.model.springs:
+            u = pos(s.body_B, f"{s.name}_end") - s.p_AP
             length = np.linalg.norm(u, axis=1)
-            out[f"len_{name}"] = length
-            out[f"rate_{name}"] = np.sum(u * vel(bB, f"{name}_end"), axis=1) / length
+            out[f"len_{s.name}"] = length
+            out[f"rate_{s.name}"] = np.sum(u * vel(s.body_B, f"{s.name}_end"), axis=1) / length
         out["residual"] = raw["residual"]
         out["rcond"] = raw["rcond"]
         return out
 
     def body_poses(self, qs):
         """World poses of the bodies that carry named points, per sample."""
-        plant, ctx = self.model.plant, self.model.context
+        plant, ctx = self.model.plant, self.closure.context
         names = [n for n in self.model.body_points if n != "ground"]
         bodies = {n: plant.GetBodyByName(n) for n in names}
         out = {n: np.empty((len(qs), 4, 4)) for n in names}
@@ -239,24 +239,23 @@ class SpringLengthRow:
     model has no spring: ``bool(row)`` is False)."""
 
     def __init__(self, model, kin):
-        self.spring = next((s for s in model.springs if s[5] == "spring"), None)
+        self.spring = next((s for s in model.springs if s.is_spring), None)
         if self.spring is not None:
-            name, bA, pA, bB, pB, kind = self.spring
-            kin.points(bB).add(f"{name}_end", pB)
+            kin.points(self.spring.body_B).add(f"{self.spring.name}_end", self.spring.p_BQ)
 
     def __bool__(self):
         return self.spring is not None
 
     def driver(self):
         """A 'length' Driver holding this spring at its current length."""
-        name, bA, pA, bB, pB, kind = self.spring
-        return Driver(f"{name}_length", "length", bB, f"{name}_end", p_B=tuple(pB),
-                      anchor=tuple(pA))
+        s = self.spring
+        return Driver(f"{s.name}_length", "length", s.body_B, f"{s.name}_end",
+                      p_B=tuple(s.p_BQ), anchor=tuple(s.p_AP))
 
     def evaluate_row(self, kin):
         """d(length)/dv at the pose held in ``kin`` (after an update)."""
-        name, bA, pA, bB, pB, kind = self.spring
-        return line_length(kin, kin.gid(bB, f"{name}_end"), pA)[1]
+        s = self.spring
+        return line_length(kin, kin.gid(s.body_B, f"{s.name}_end"), s.p_AP)[1]
 
 
 def _corner_columns(raw, spec, model, steer=False):
@@ -316,12 +315,12 @@ def _corner_columns(raw, spec, model, steer=False):
     if "track_point" in raw:
         cols["track_alteration_mm"] = sigma * (raw["track_point"][:, 1]
                                                - raw["track_point"][i0, 1]) * 1e3
-    kinds = [s[5] for s in model.springs]
-    for name, bA, pA, bB, pB, kind in model.springs:
-        cols[f"{name}_length_mm"] = raw[f"len_{name}"] * 1e3
+    kinds = ["spring" if s.is_spring else "damper" for s in model.springs]
+    for s, kind in zip(model.springs, kinds):
+        cols[f"{s.name}_length_mm"] = raw[f"len_{s.name}"] * 1e3
         if not steer:
-            label = kind if kinds.count(kind) == 1 else name      # e.g. spring_motion_ratio
-            cols[f"{label}_motion_ratio"] = raw[f"rate_{name}"]
+            label = kind if kinds.count(kind) == 1 else s.name    # e.g. spring_motion_ratio
+            cols[f"{label}_motion_ratio"] = raw[f"rate_{s.name}"]
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols
@@ -350,7 +349,7 @@ def _axle_columns(raw, wheels):
     cols["dY_P_mm"] = (P[:, 1] - P[i0, 1]) * 1e3
     cols["phi_Y_deg"] = phi_y * _DEG
     cols["phi_Z_deg"] = phi_z * _DEG
-    rates = _rpy_rates(phi_x, phi_y, phi_z, raw["omega"])
+    rates = km.rpy_rates(R, raw["omega"])
     with np.errstate(divide="ignore", invalid="ignore"):
         # undefined where the sweep does not roll the axle (parallel travel)
         cols["roll_steer_coeff"] = np.where(np.abs(rates[:, 0]) > 1e-9 * np.abs(rates).max(),
@@ -361,15 +360,3 @@ def _axle_columns(raw, wheels):
         cols[f"toe_{w.side}_deg"] = km.toe(a, w.sigma) * _DEG
     cols["jacobian_rcond"] = raw["rcond"]
     return cols
-
-
-def _rpy_rates(r, p, y, omega):
-    """d(phi_X, phi_Y, phi_Z)/dparam from world angular velocity per unit
-    param, for R = Rz Ry Rx."""
-    cy, sy, cp, sp = np.cos(y), np.sin(y), np.cos(p), np.sin(p)
-    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
-    rd = (cy * wx + sy * wy) / cp
-    pd = -sy * wx + cy * wy
-    yd = wz + sp * rd
-    return np.column_stack([rd, pd, yd])
-
