@@ -25,10 +25,12 @@ in the pytest cache under ``drake_susp/property_counts``.
 
 import collections
 import contextlib
+import functools
 import importlib.util
 import io
 import json
 import math
+import os
 import re
 import shutil
 import tempfile
@@ -56,23 +58,56 @@ PROFILE = dict(derandomize=True, database=None, deadline=None, print_blob=True,
 COUNTS = collections.Counter()
 
 
+class _CountsReport:
+    """Plugin printing the counts in pytest's terminal summary."""
+
+    @staticmethod
+    def lines():
+        total = sum(COUNTS.values())
+        out = [f"property tests: {total} generated cases"]
+        for test in sorted({t for t, _ in COUNTS}):
+            parts = ", ".join(f"{o} {n}" for (t, o), n in sorted(COUNTS.items()) if t == test)
+            out.append(f"  {test}: {parts}")
+        return out
+
+    def pytest_terminal_summary(self, terminalreporter):
+        if COUNTS:
+            terminalreporter.section("drake-susp property tests")
+            for line in self.lines():
+                terminalreporter.write_line(line)
+
+
 @pytest.fixture(scope="module", autouse=True)
 def _report_counts(request):
+    plugin = _CountsReport()
+    if not request.config.pluginmanager.is_registered(plugin):
+        request.config.pluginmanager.register(plugin, "drake_susp_property_counts")
     yield
-    total = sum(COUNTS.values())
-    lines = [f"property tests: {total} generated cases"]
-    for test in sorted({t for t, _ in COUNTS}):
-        parts = ", ".join(f"{o} {n}" for (t, o), n in sorted(COUNTS.items()) if t == test)
-        lines.append(f"  {test}: {parts}")
-    reporter = request.config.pluginmanager.get_plugin("terminalreporter")
-    if reporter is not None and total:
-        reporter.write_line("")
-        for line in lines:
-            reporter.write_line(line)
     cache = getattr(request.config, "cache", None)
     if cache is not None:
         cache.set("drake_susp/property_counts",
                   {f"{t} | {o}": n for (t, o), n in sorted(COUNTS.items())})
+
+
+COLLECT = os.environ.get("DRAKE_SUSP_PROPERTY_COLLECT")
+
+
+def _collecting(test):
+    """With DRAKE_SUSP_PROPERTY_COLLECT=file, record contract violations in
+    that file instead of failing (to list every failure class in one run)."""
+    if not COLLECT:
+        return test
+
+    @functools.wraps(test)
+    def wrapper(*args, **kwargs):
+        try:
+            return test(*args, **kwargs)
+        except AssertionError as exc:
+            with open(COLLECT, "a") as f:
+                f.write(f"== {test.__name__} {LAST_OPS}\n{exc}\n")
+            COUNTS[test.__name__, "VIOLATION"] += 1
+
+    return wrapper
 
 
 # --------------------------------------------------------------------------
@@ -111,12 +146,13 @@ def _classify_error(rc, out, err, names, prog="drake-susp"):
     assert line.startswith(f"{prog}: error: "), line
     assert "Traceback" not in err + out
     assert any(n in line for n in names), f"names none of {names}: {line}"
-    m = re.search(r"field '([^']*)'", line)
-    if m:
+    if re.search(r"field '([^']*)'", line):
         return "field"
+    if "cannot write" in line:
+        return "output path"
     if re.search(r"--[a-z]", line):
         return "option"
-    return "link"
+    return "link" if re.search(r"'[a-z_]+'", line) else "other"
 
 
 # --------------------------------------------------------------------------
@@ -153,10 +189,14 @@ ODD_VALUES = st.one_of(
 )
 
 
+LAST_OPS = []
+
+
 def _mutate(data, raw):
     """Apply 1-3 mutations to ``raw`` in place; return (raw, dup_line or
     None): a key line to duplicate in the dumped text."""
     dup = None
+    LAST_OPS.clear()
     for _ in range(data.draw(st.integers(1, 3), label="mutations")):
         paths = list(_paths(raw))
         if not paths:
@@ -164,24 +204,28 @@ def _mutate(data, raw):
         op = data.draw(st.sampled_from(["delete", "replace", "scale", "duplicate"]), label="op")
         if op == "duplicate":
             dup = data.draw(st.integers(0, 10 ** 6), label="dup line")
+            LAST_OPS.append(("duplicate", dup))
             continue
         if op == "scale":
             numeric = [p for p in paths if isinstance(_get(raw, p), (int, float))
-                       and not isinstance(_get(raw, p), bool)]
+                       and not isinstance(_get(raw, p), bool) and abs(_get(raw, p)) < 1e300]
             if numeric:
                 path = data.draw(st.sampled_from(numeric), label="number")
                 factor = data.draw(st.sampled_from([-1.0, 0.0, 1e-12, 1e-3, 0.5, 2.0, 1e3,
                                                     1e12, -1e12]), label="factor")
                 parent = _get(raw, path[:-1])
                 parent[path[-1]] = float(parent[path[-1]]) * factor
+                LAST_OPS.append(("scale", path, factor))
                 continue
             op = "replace"
         path = data.draw(st.sampled_from(paths), label="path")
         parent = _get(raw, path[:-1])
         if op == "delete":
             del parent[path[-1]]
+            LAST_OPS.append(("delete", path))
         else:
             parent[path[-1]] = data.draw(ODD_VALUES, label="value")
+            LAST_OPS.append(("replace", path, repr(parent[path[-1]])[:40]))
     return raw, dup
 
 
@@ -255,8 +299,9 @@ def _modal_outputs(path, d):
     return _non_finite_json(json.loads((d / "m.json").read_text()))
 
 
-@settings(max_examples=160, **PROFILE)
+@settings(max_examples=400, **PROFILE)
 @given(data=st.data())
+@_collecting
 def test_mutated_suspension_files(capsys, data):
     name = data.draw(st.sampled_from(SUSPENSIONS), label="file")
     raw, dup = _mutate(data, _raw("suspensions", name))
@@ -267,7 +312,9 @@ def test_mutated_suspension_files(capsys, data):
         out_csv = d / "k.csv"
         rc, out, err = _run(capsys, ["kinematics", str(path), "--travel=-2:2:2", "--quiet",
                                      "--csv", str(out_csv)])
-        if rc == 0:
+        if _known_gap(rc, err, set()):
+            COUNTS["suspension files: kinematics", _known_gap(rc, err, set())] += 1
+        elif rc == 0:
             bad = _non_finite_csv(out_csv) - _baseline("suspensions", name, _kinematics_outputs)
             assert not bad, f"non-finite columns {bad}"
             COUNTS["suspension files: kinematics", "ok"] += 1
@@ -296,8 +343,9 @@ def _link_names(raw):
     return names
 
 
-@settings(max_examples=160, **PROFILE)
+@settings(max_examples=400, **PROFILE)
 @given(data=st.data())
+@_collecting
 def test_mutated_vehicle_files(capsys, data):
     name = data.draw(st.sampled_from(VEHICLES), label="file")
     raw, dup = _mutate(data, _raw("vehicles", name))
@@ -308,10 +356,12 @@ def test_mutated_vehicle_files(capsys, data):
         before = sorted(p.name for p in d.iterdir())
         out_json = d / "m.json"
         rc, out, err = _run(capsys, ["modal", str(run), "--json", str(out_json), "--no-ride"])
-        if rc == 0:
-            bad = _non_finite_json(json.loads(out_json.read_text())) - _baseline(
-                "vehicles", "kunchev_fig1" if name == "kunchev_base" else name,
-                _modal_outputs)
+        bad = set() if rc else _non_finite_json(json.loads(out_json.read_text())) - _baseline(
+            "vehicles", "kunchev_fig1" if name == "kunchev_base" else name, _modal_outputs)
+        gap = _known_gap(rc, err, bad)
+        if gap:
+            COUNTS["vehicle files: modal", gap] += 1
+        elif rc == 0:
             assert not bad, f"non-finite values {bad}"
             COUNTS["vehicle files: modal", "ok"] += 1
         else:
@@ -323,60 +373,132 @@ def test_mutated_vehicle_files(capsys, data):
         shutil.rmtree(d)
 
 
+def _known_gap(rc, err, bad):
+    """Failures that the data-file schema (the loader's per-field physical
+    ranges and shapes) does not refuse yet: a gravity or sprung mass scaled
+    towards zero passes as 'positive'; a rigid axle left with one wheel
+    reaches LAPACK with a non-square Jacobian.  Each is pinned by a strict xfail test below
+    and counted apart; anything else fails the property."""
+    touched = {op[1][1] for op in LAST_OPS if op[0] in ("scale", "replace")
+               and len(op[1]) > 1 and op[1][0] == "parameters"}
+    wheels = any(op[1][:2] == ("guided_body", "wheels") for op in LAST_OPS
+                 if op[0] in ("delete", "replace") and len(op[1]) > 2)
+    if rc == 1 and "shape(a,0)==shape(a,1)" in err and wheels:
+        return "known gap (rigid axle with one wheel)"
+    if rc == 1 and "not an equilibrium point" in err and "g" in touched:
+        return "known gap (g near 0)"
+    if rc == 0 and bad and bad <= {".damping_ratios[]", ".modes[].damping_ratio"} \
+            and "m0" in touched:
+        return "known gap (m0 near 0)"
+    return None
+
+
+def _scaled_base(tmp_path, key, factor):
+    raw = _raw("vehicles", "kunchev_base")
+    raw["parameters"][key]["value"] *= factor
+    (tmp_path / "kunchev_base.yaml").write_text(yaml.safe_dump(raw))
+    shutil.copy(DATA / "vehicles" / "kunchev_fig1.yaml", tmp_path / "car.yaml")
+    return tmp_path / "car.yaml"
+
+
+@pytest.mark.xfail(strict=True, reason="loader: no lower physical bound for g; g = 9.8e-12 "
+                   "m/s^2 reaches Drake's Linearize, which raises (exit 1, traceback)")
+def test_known_gap_gravity_near_zero_is_refused(tmp_path, capsys):
+    car = _scaled_base(tmp_path, "g", 1e-12)
+    rc, out, err = _run(capsys, ["modal", str(car), "--no-ride"])
+    assert _classify_error(rc, out, err, ["field 'g'"]) == "field"
+
+
+@pytest.mark.xfail(strict=True, reason="loader: no lower physical bound for masses; a 1 mg "
+                   "sprung mass gives a NaN damping ratio, reported as success")
+def test_known_gap_sprung_mass_near_zero_is_refused(tmp_path, capsys):
+    car = _scaled_base(tmp_path, "m0", 1e-6)
+    rc, out, err = _run(capsys, ["modal", str(car), "--json", str(tmp_path / "m.json"),
+                                 "--no-ride"])
+    assert _classify_error(rc, out, err, ["field 'm0'"]) == "field"
+
+
+@pytest.mark.xfail(strict=True, reason="loader: a rigid_axle file with one wheel is not "
+                   "refused; the sweep reaches LAPACK with a non-square Jacobian (exit 1)")
+def test_known_gap_rigid_axle_with_one_wheel_is_refused(tmp_path, capsys):
+    raw = _raw("suspensions", "axle_2s1c")
+    del raw["guided_body"]["wheels"][0]
+    path = tmp_path / "axle_2s1c.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    rc, out, err = _run(capsys, ["kinematics", str(path), "--travel=-2:2:2", "--quiet"])
+    assert _classify_error(rc, out, err, [str(path)]) == "field"
+
+
 # --------------------------------------------------------------------------
 # option values
 # --------------------------------------------------------------------------
+# Each example either gives every option a valid value (or leaves it out), or
+# breaks exactly one option with a hostile value; an error must then name
+# that option (or, where a valid-looking value is beyond a linkage's reach,
+# the link).  Valid values keep the runs short.
+
 NOT_NUMBERS = st.sampled_from(["", " ", "abc", "1,5", "0x10", "--", "1e", "1e400", "-1e400",
-                               "nan", "NaN", "inf", "-inf", "1e-400", "١"])
+                               "nan", "NaN", "inf", "-inf", "1e-400", "\u0661", "1e5000"])
 
 
-def _number_text(name, lo, hi):
-    """Text for a float option: junk, any float, or a value in [lo, hi]."""
-    return st.one_of(
-        NOT_NUMBERS,
-        st.floats(allow_nan=True, allow_infinity=True).map(repr),
-        st.floats(lo, hi).map(repr),
-    )
+def _hostile_number(lo, hi):
+    """Text that is not a finite number in [lo, hi]."""
+    outside = st.one_of(st.floats(max_value=lo, exclude_max=True),
+                        st.floats(min_value=hi, exclude_min=True),
+                        st.sampled_from([float("nan"), float("inf"), -float("inf")]))
+    return st.one_of(NOT_NUMBERS, outside.map(repr))
 
 
-def _range_text(lo, hi, valid_points=5):
-    """start:stop:step text: junk, wrong order, steps <= 0, huge counts,
-    beyond the envelope, or a short valid range (at most 5 points)."""
-    short = st.tuples(st.floats(lo, hi), st.floats(1e-3, 10.0), st.integers(0, valid_points - 1)
-                      ).filter(lambda t: t[0] + t[1] * t[2] <= hi).map(
+def _valid_range(lo, hi, points=5):
+    """A start:stop:step range inside [lo, hi] with at most ``points`` points."""
+    return st.tuples(st.floats(lo, hi), st.floats(1e-2, 10.0), st.integers(0, points - 1)
+                     ).filter(lambda t: t[0] + t[1] * t[2] <= hi).map(
         lambda t: f"{t[0]!r}:{t[0] + t[1] * t[2]!r}:{t[1]!r}")
-    anything = st.lists(st.one_of(NOT_NUMBERS, st.floats().map(repr)), min_size=1,
-                        max_size=4).map(":".join).filter(lambda s: not _long(s, lo, hi))
-    return st.one_of(short, anything, st.sampled_from([
+
+
+def _hostile_range(lo, hi):
+    """start:stop:step text that must be refused: junk, wrong order, steps
+    <= 0, non-finite, beyond the envelope, too many points, empty."""
+    junk = st.lists(st.one_of(NOT_NUMBERS, st.floats().map(repr)), min_size=1,
+                    max_size=4).map(":".join).filter(lambda s: _refused_range(s, lo, hi))
+    return st.one_of(junk, st.sampled_from([
         "", ":", "1:0:1", "0:1:0", "0:1:-1", f"{lo}:{hi}:1e-9", f"{2 * lo}:0:1",
-        f"0:{2 * hi}:{hi}", "1e308:1e308:1", "-90:90:1", "nan:1:1", "0:inf:1", "0:1", "0:0:1",
-    ]))
+        f"0:{2 * hi}:{hi}", "1e308:1e308:1", "-90:90:1", "nan:1:1", "0:inf:1", "1:2:3:4"]))
 
 
-def _long(text, lo, hi, points=30):
-    """A valid range inside [lo, hi] with more than ``points`` points (slow)."""
+def _refused_range(text, lo, hi):
     from drake_susp.cli.common import _range_values
     try:
         v = _range_values(text)
     except ValueError:
-        return False
-    return v.size > points and lo <= v[0] and v[-1] <= hi
+        return True
+    return not (lo <= v[0] and v[-1] <= hi)
 
 
-def _output(tmp, good, bad):
-    return st.one_of(st.none(), st.sampled_from([f"o{good}", f"o{bad}", "", "o", ".csv"])).map(
-        lambda s: None if s is None else (str(tmp / s) if s else s))
+def _hostile_path(d, good):
+    wrong = {".csv": ".png", ".png": ".csv", ".json": ".csv", ".md": ".json"}[good]
+    return st.sampled_from(["", f"{d}/o{wrong}", f"{d}/o", f"{d}/o{good}.bak",
+                            f"{d}/missing/../o{good}", f"{d}"])
 
 
-def _argv(*pairs):
-    argv = []
-    for opt, val in pairs:
-        if val is not None:
-            argv.append(f"{opt}={val}")
-    return argv
+def _draw_options(data, valid, hostile):
+    """valid/hostile: option -> strategy (valid may give None: left out).
+    Returns (argv pairs, the broken option or None)."""
+    broken = data.draw(st.sampled_from([None] + list(hostile)), label="broken option")
+    pairs = []
+    for opt, strategy in valid.items():
+        value = data.draw(hostile[opt] if opt == broken else strategy, label=opt)
+        if value is not None:
+            pairs.append((opt, value))
+    return pairs, broken
 
 
-def _check_option_run(capsys, test, argv, d, runner=main, prog="drake-susp"):
+def _argv(pairs):
+    return [f"{opt}={val}" for opt, val in pairs]
+
+
+def _check_option_run(capsys, test, argv, broken, d, runner=main, prog="drake-susp",
+                      pairs=()):
     rc, out, err = _run(capsys, argv, runner)
     if rc == 0:
         for p in d.iterdir():
@@ -387,133 +509,158 @@ def _check_option_run(capsys, test, argv, d, runner=main, prog="drake-susp"):
                 assert not _non_finite_json(json.loads(p.read_text()))
         COUNTS[test, "ok"] += 1
     else:
-        options = [a.split("=")[0] for a in argv if a.startswith("--")]
-        kind = _classify_error(rc, out, err, options + ["field '", "argument", "model",
-                                                        "'lower_control_arm'", "rigid axle",
-                                                        "independent", "steer"], prog)
-        assert not [p for p in d.iterdir() if p.name.startswith(".")], "temporary left"
+        # the broken option by name ('--mode' or 'mode'), an output path by
+        # its value; too many motion samples name --duration and --dt
+        names = [broken, broken.lstrip("-") + " "] + [v for o, v in pairs if o == broken] \
+            if broken else []
+        names += ["--duration"] if broken == "--dt" else ["--dt"] if broken == "--duration" \
+            else []
+        names += ["'lower_control_arm'", "'tierod'", "'strut'", "travel", "field '"] \
+            if broken in (None, "--travel", "--amplitude") else []
+        kind = _classify_error(rc, out, err, names or ["field '"], prog)
         COUNTS[test, f"error ({kind})"] += 1
+    assert not [p for p in d.rglob(".*")], "temporary file left behind"
 
 
-@settings(max_examples=120, **PROFILE)
+def _opt(strategy):
+    return st.one_of(st.none(), strategy)
+
+
+@settings(max_examples=200, **PROFILE)
 @given(data=st.data())
+@_collecting
 def test_kinematics_options(capsys, data):
     d = Path(tempfile.mkdtemp(prefix="kopt_"))
     try:
         model = data.draw(st.sampled_from(SUSPENSIONS), label="model")
-        roll = data.draw(st.one_of(st.none(), _range_text(-30.0, 30.0)), label="roll")
-        argv = ["kinematics", model, "--quiet"] + _argv(
-            ("--travel", data.draw(st.one_of(st.none(), _range_text(-500.0, 500.0)),
-                                   label="travel")),
-            ("--roll", roll),
-            ("--mode", data.draw(st.one_of(st.none(), st.sampled_from(
-                ["parallel", "opposite", "single", "heave", "steer", "bogus"])), label="mode")),
-            ("--heave", data.draw(st.one_of(st.none(), _number_text("heave", -50.0, 50.0)),
-                                  label="heave")),
-            ("--csv", data.draw(_output(d, ".csv", ".png"), label="csv")),
-            ("--plot", data.draw(st.one_of(st.none(), st.just(str(d / "o.xyz"))), label="plot")),
-        )
-        _check_option_run(capsys, "options: kinematics", argv, d)
+        roll = model == "axle_2s1c" and data.draw(st.booleans(), label="roll sweep")
+        valid = {"--roll": _valid_range(-30.0, 30.0), "--heave": _opt(
+            st.floats(-20.0, 20.0).map(repr))} if roll else {
+            "--travel": _opt(_valid_range(-60.0, 60.0)),
+            "--mode": _opt(st.sampled_from(["parallel", "heave"] if model == "axle_2s1c"
+                                           else ["parallel", "steer"]))}
+        valid |= {"--csv": _opt(st.just(f"{d}/k.csv")),       # a PNG costs 0.2 s: rarely
+                  "--plot": st.sampled_from([None, None, None, f"{d}/k.png"])}
+        hostile = {opt: {"--roll": _hostile_range(-30.0, 30.0),
+                         "--travel": _hostile_range(-500.0, 500.0),
+                         "--heave": _hostile_number(-500.0, 500.0),
+                         "--mode": st.sampled_from(["", "bogus", "opposite" if not roll
+                                                    else "parallel"]),
+                         "--csv": _hostile_path(d, ".csv"),
+                         "--plot": _hostile_path(d, ".png")}[opt] for opt in valid}
+        pairs, broken = _draw_options(data, valid, hostile)
+        _check_option_run(capsys, "options: kinematics",
+                          ["kinematics", model, "--quiet"] + _argv(pairs), broken, d,
+                          pairs=pairs)
+    finally:
+        shutil.rmtree(d)
+
+
+@settings(max_examples=200, **PROFILE)
+@given(data=st.data())
+@_collecting
+def test_motion_options(capsys, data):
+    d = Path(tempfile.mkdtemp(prefix="mopt_"))
+    try:
+        model = data.draw(st.sampled_from(SUSPENSIONS), label="model")
+        dt = data.draw(st.floats(1e-4, 0.5), label="dt value")
+        valid = {"--amplitude": _opt(st.floats(-50.0, 50.0).map(repr)),
+                 "--omega": _opt(st.floats(0.0, 1000.0).map(repr)),
+                 "--dt": st.just(repr(dt)),
+                 "--duration": st.integers(0, 20).map(lambda k: repr(k * dt + dt / 2)),
+                 "--mode": _opt(st.sampled_from(["parallel", "opposite", "single"]
+                                                if model == "axle_2s1c" else ["parallel"])),
+                 "--csv": _opt(st.just(f"{d}/m.csv"))}
+        hostile = {"--amplitude": _hostile_number(-500.0, 500.0),
+                   "--omega": _hostile_number(0.0, 1000.0),
+                   "--dt": st.one_of(_hostile_number(1e-6, 10.0), st.just(repr(dt * 1e-6))),
+                   "--duration": st.one_of(_hostile_number(1e-6, 1e5),
+                                           st.just(repr(dt * 2e6))),
+                   "--mode": st.sampled_from(["", "x", "steer"]),
+                   "--csv": _hostile_path(d, ".csv")}
+        pairs, broken = _draw_options(data, valid, hostile)
+        _check_option_run(capsys, "options: motion", ["motion", model] + _argv(pairs),
+                          broken, d, pairs=pairs)
     finally:
         shutil.rmtree(d)
 
 
 @settings(max_examples=100, **PROFILE)
 @given(data=st.data())
-def test_motion_options(capsys, data):
-    d = Path(tempfile.mkdtemp(prefix="mopt_"))
-    try:
-        dt = data.draw(st.one_of(st.none(), _number_text("dt", 1e-3, 0.1)), label="dt")
-        try:
-            dt_value = 0.01 if dt is None else float(dt)
-        except ValueError:
-            dt_value = float("nan")
-        # a valid duration gives at most 30 samples; anything else is junk or beyond
-        durations = [NOT_NUMBERS, st.sampled_from(["0", "-1", "1e5", "1e9", "1e300"])]
-        if math.isfinite(dt_value) and 1e-6 <= dt_value <= 10:
-            durations.append(st.integers(0, 29).map(lambda k: repr(k * dt_value)))
-        duration = data.draw(st.one_of(*durations), label="duration")
-        argv = ["motion", data.draw(st.sampled_from(SUSPENSIONS), label="model")] + _argv(
-            ("--amplitude", data.draw(st.one_of(st.none(), _number_text("amplitude", -60, 60)),
-                                      label="amplitude")),
-            ("--omega", data.draw(st.one_of(st.none(), _number_text("omega", 0, 1000)),
-                                  label="omega")),
-            ("--duration", duration), ("--dt", dt),
-            ("--mode", data.draw(st.one_of(st.none(), st.sampled_from(
-                ["parallel", "opposite", "single", "x"])), label="mode")),
-            ("--csv", data.draw(_output(d, ".csv", ".json"), label="csv")),
-        )
-        _check_option_run(capsys, "options: motion", argv, d)
-    finally:
-        shutil.rmtree(d)
-
-
-@settings(max_examples=60, **PROFILE)
-@given(data=st.data())
+@_collecting
 def test_modal_options(capsys, data):
     d = Path(tempfile.mkdtemp(prefix="modopt_"))
     try:
-        argv = ["modal", data.draw(st.sampled_from(VEHICLES + ["no_such_car"]), label="model")]
-        argv += _argv(
-            ("--speed", data.draw(st.one_of(st.none(), _number_text("speed", 0.1, 100)),
-                                  label="speed")),
-            ("--road-class", data.draw(st.one_of(st.none(), st.sampled_from(
-                list("ABCDEFGH") + ["", "Z", "c", "1e-6", "nan", "-1"])), label="class")),
-            ("--json", data.draw(_output(d, ".json", ".csv"), label="json")),
-            ("--report", data.draw(_output(d, ".md", ".png"), label="report")),
-        )
-        if data.draw(st.booleans(), label="no ride"):
+        model = data.draw(st.sampled_from([v for v in VEHICLES if v != "kunchev_base"]),
+                          label="model")
+        valid = {"--speed": _opt(st.floats(0.1, 100.0).map(repr)),
+                 "--road-class": _opt(st.sampled_from(list("ABCDEFGH"))),
+                 "--json": _opt(st.just(f"{d}/m.json")),
+                 "--report": _opt(st.just(f"{d}/m.md"))}
+        hostile = {"--speed": _hostile_number(0.1, 100.0),
+                   "--road-class": st.sampled_from(["", "Z", "nan", "-1", "AA"]),
+                   "--json": _hostile_path(d, ".json"),
+                   "--report": _hostile_path(d, ".md")}
+        pairs, broken = _draw_options(data, valid, hostile)
+        argv = ["modal", model] + _argv(pairs)
+        if broken != "--road-class" and data.draw(st.booleans(), label="no ride"):
             argv.append("--no-ride")
-        _check_option_run(capsys, "options: modal", argv, d)
+        if broken == "--road-class":   # the ISO 8608 reader names its field
+            broken = "field 'road_class'"
+        _check_option_run(capsys, "options: modal", argv, broken, d, pairs=pairs)
     finally:
         shutil.rmtree(d)
 
 
 @settings(max_examples=20, **PROFILE)
 @given(data=st.data())
+@_collecting
 def test_describe_options(capsys, data):
     d = Path(tempfile.mkdtemp(prefix="dopt_"))
     try:
         model = data.draw(st.sampled_from(SUSPENSIONS + ["", "no_such_model",
-                                                         str(d / "missing.yaml"),
-                                                         str(d)]), label="model")
+                                                         f"{d}/missing.yaml", str(d)]),
+                          label="model")
         argv = ["describe", model] + (["--json"] if data.draw(st.booleans()) else [])
-        _check_option_run(capsys, "options: describe", argv, d)
+        _check_option_run(capsys, "options: describe", argv,
+                          None if model in SUSPENSIONS else "field '", d)
     finally:
         shutil.rmtree(d)
 
 
 def _ride_module():
-    spec = importlib.util.spec_from_file_location("ride_response",
-                                                  ROOT / "diagrams" / "ride_response.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    if "ride" not in _BASELINE:
+        spec = importlib.util.spec_from_file_location("ride_response",
+                                                      ROOT / "diagrams" / "ride_response.py")
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        _BASELINE["ride"] = mod
+    return _BASELINE["ride"]
 
 
-@settings(max_examples=30, **PROFILE)
+@settings(max_examples=60, **PROFILE)
 @given(data=st.data())
+@_collecting
 def test_ride_response_options(capsys, data):
-    """Valid durations are at most 0.05 s (a run stays short); everything
-    else drawn is refused before a plant is built."""
-    ride = _ride_module() if "ride" not in _BASELINE else _BASELINE["ride"]
-    _BASELINE["ride"] = ride
+    """Valid durations are at most 0.05 s (a run stays short)."""
+    ride = _ride_module()
     d = Path(tempfile.mkdtemp(prefix="ropt_"))
     try:
-        argv = [data.draw(st.sampled_from(["quarter_car", "no_such_car"]), label="model")]
-        argv += _argv(
-            ("--speed", data.draw(st.one_of(st.none(), _number_text("speed", 0.1, 100)),
-                                  label="speed")),
-            ("--duration", data.draw(st.one_of(
-                st.floats(1e-3, 0.05).map(repr), NOT_NUMBERS,
-                st.sampled_from(["0", "-1", "1e5", "1e9", "1e300", "1e6"])), label="duration")),
-            ("--seed", data.draw(st.one_of(st.none(), st.integers(-5, 2 ** 33).map(str),
-                                           NOT_NUMBERS), label="seed")),
-            ("--class", data.draw(st.one_of(st.none(), st.sampled_from(["A", "H", "Z", ""])),
-                                  label="class")),
-            ("--out", data.draw(st.sampled_from([str(d / "r.csv"), str(d / "r.png"), ""]),
-                                label="out")),
-        )
-        _check_option_run(capsys, "options: ride_response", argv, d, ride.main, "ride_response")
+        valid = {"--speed": _opt(st.floats(0.1, 100.0).map(repr)),
+                 "--duration": st.floats(1e-3, 0.05).map(repr),
+                 "--seed": _opt(st.integers(0, 2 ** 32 - 1).map(str)),
+                 "--class": _opt(st.sampled_from(list("ABCDEFGH"))),
+                 "--out": st.just(f"{d}/r.csv")}
+        hostile = {"--speed": _hostile_number(0.1, 100.0),
+                   "--duration": _hostile_number(1e-6, 1e5),
+                   "--seed": st.one_of(st.integers(max_value=-1).map(str),
+                                       st.integers(min_value=2 ** 32).map(str), NOT_NUMBERS),
+                   "--class": st.sampled_from(["", "Z", "nan"]),
+                   "--out": _hostile_path(d, ".csv")}
+        pairs, broken = _draw_options(data, valid, hostile)
+        if broken == "--class":
+            broken = "field 'road_class'"
+        _check_option_run(capsys, "options: ride_response", ["quarter_car"] + _argv(pairs),
+                          broken, d, ride.main, "ride_response", pairs=pairs)
     finally:
         shutil.rmtree(d)

@@ -47,6 +47,13 @@ class ArgumentParser(argparse.ArgumentParser):
     exit 2 through :func:`drake_susp.core.errors.run_reporting_errors`)
     instead of printing the usage and exiting."""
 
+    def _get_values(self, action, arg_strings):
+        # argparse drops a lone '--' ('--dt=--') and would hand the option an
+        # empty list instead of a value
+        if action.option_strings and action.nargs is None and arg_strings == ["--"]:
+            raise argparse.ArgumentError(action, "'--' is not a value")
+        return super()._get_values(action, arg_strings)
+
     def error(self, message):
         # "argument --speed: '1e308' m/s is ..." -> "--speed '1e308' m/s is ..."
         message = re.sub(r"^argument ([^:]+): ", r"\1 ", " ".join(message.split()))

@@ -71,7 +71,7 @@ def AssembleDesign(closure, q0, n_locked, options=SolveOptions()):
     q = q0.copy()
     for it in range(1, 50):
         e = np.concatenate([r[:nc], r[lock_rows] - targets])
-        if np.max(np.abs(e)) < options.tolerance:
+        if np.max(np.abs(e), initial=0.0) < options.tolerance:
             break
         dv = np.linalg.lstsq(J[rows], -e, rcond=None)[0]
         q = closure.step(q, dv)

@@ -353,3 +353,15 @@ def test_signal_during_a_drake_simulation(tmp_path):
     assert stderr.strip().splitlines()[-1] == "ride_response: interrupted (SIGINT)"
     assert "Traceback" not in stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def test_model_with_no_ball_constraint_is_a_mobility_error(capsys, tmp_path):
+    """Found by the property tests: a MacPherson file left with only its
+    strut has no loop closure; the assembly must not reduce an empty
+    residual (ValueError, exit 1) but report the mobility by name."""
+    from conftest import _shipped_raw, _write_yaml
+    raw = _shipped_raw("macpherson_405")
+    raw["links"] = [l for l in raw["links"] if l["name"] == "strut"]
+    path = _write_yaml(tmp_path, "strut_only", raw)
+    line = _one_line(capsys, main(["kinematics", str(path), "--travel=-2:2:2", "--quiet"]))
+    assert str(path) in line and "field 'mobility'" in line
