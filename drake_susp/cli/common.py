@@ -10,7 +10,7 @@ import re
 import numpy as np
 
 from drake_susp.core.errors import UsageError
-from drake_susp.core.io import OUTPUT_SUFFIXES
+from drake_susp.core.io import check_suffix
 
 __all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL",
            "ArgumentParser", "bounded_float", "bounded_int", "range_option", "output_file",
@@ -155,16 +155,12 @@ def range_option(name):
 def output_file(fmt):
     """argparse ``type=`` for an output path of format ``fmt`` (a key of
     :data:`drake_susp.core.io.OUTPUT_SUFFIXES`): not empty, with a
-    matching suffix."""
-    allowed = OUTPUT_SUFFIXES[fmt]
-
+    matching suffix (:func:`drake_susp.core.io.check_suffix`)."""
     def parse(text):
-        if not text.strip():
-            raise argparse.ArgumentTypeError(f"'': empty path; expected a file ending in "
-                                             f"{', '.join(allowed)}")
-        if not text.lower().endswith(allowed):
-            raise argparse.ArgumentTypeError(f"{text}: expected a file ending in "
-                                             f"{', '.join(allowed)} for {fmt} output")
+        try:
+            check_suffix(text, fmt, "")
+        except UsageError as exc:
+            raise argparse.ArgumentTypeError(str(exc).strip()) from None
         return text
 
     parse.__name__ = f"{fmt} file"

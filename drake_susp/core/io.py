@@ -166,8 +166,16 @@ def _make_parents(directory, made):
         made.append(d)
 
 
-def check_suffix(path, allowed, option):
+def check_suffix(path, fmt, option):
     """Refuse an output ``path`` (given with command-line ``option``) whose
-    ending is not in ``allowed``; ``None`` passes."""
-    if path is not None and not str(path).lower().endswith(allowed):
-        raise UsageError(f"{option} {path}: expected a file ending in {', '.join(allowed)}")
+    ending does not fit format ``fmt`` (a key of :data:`OUTPUT_SUFFIXES`,
+    or a tuple of endings); ``None`` passes."""
+    allowed = OUTPUT_SUFFIXES[fmt] if isinstance(fmt, str) else tuple(fmt)
+    if path is None:
+        return
+    if not str(path).strip():
+        raise UsageError(f"{option} '': empty path; expected a file ending in "
+                         f"{', '.join(allowed)}")
+    if not str(path).lower().endswith(allowed):
+        raise UsageError(f"{option} {path}: expected a file ending in {', '.join(allowed)}"
+                         + (f" for {fmt} output" if isinstance(fmt, str) else ""))
