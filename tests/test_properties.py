@@ -10,8 +10,8 @@ Two generators:
   integers, extreme and non-finite numbers, numbers scaled by up to 1e12,
   duplicated keys; each mutated file is run through ``kinematics`` and
   ``describe`` (suspensions) or ``modal`` (vehicles);
-* option values for every command (kinematics, describe, motion, modal,
-  diagrams/ride_response.py): non-numbers, empty values, non-finite and
+* option values for the commands kinematics, describe, motion, modal and
+  ride (diagrams/ride_response.py is a wrapper of ride): non-numbers, empty values, non-finite and
   extreme numbers, values inside and outside the envelopes, output paths
   with right and wrong suffixes.  Valid values are drawn only where the run
   stays short (at most 30 sweep or motion samples, simulations of at most
@@ -26,7 +26,6 @@ in the pytest cache under ``drake_susp/property_counts``.
 import collections
 import contextlib
 import functools
-import importlib.util
 import io
 import json
 import math
@@ -393,10 +392,6 @@ def _known_gap(rc, err, bad):
     and counted apart; anything else fails the property."""
     touched = {op[1][1] for op in LAST_OPS if op[0] in ("scale", "replace")
                and len(op[1]) > 1 and op[1][0] == "parameters"}
-    wheels = any(op[1][:2] == ("guided_body", "wheels") for op in LAST_OPS
-                 if op[0] in ("delete", "replace") and len(op[1]) > 2)
-    if rc == 1 and "shape(a,0)==shape(a,1)" in err and wheels:
-        return "known gap (rigid axle with one wheel)"
     if rc == 1 and "not an equilibrium point" in err and "g" in touched:
         return "known gap (g near 0)"
     return None
@@ -416,17 +411,6 @@ def test_known_gap_gravity_near_zero_is_refused(tmp_path, capsys):
     car = _scaled_base(tmp_path, "g", 1e-12)
     rc, out, err = _run(capsys, ["modal", str(car), "--no-ride"])
     assert _classify_error(rc, out, err, ["field 'g'"]) == "field"
-
-
-@pytest.mark.xfail(strict=True, reason="loader: a rigid_axle file with one wheel is not "
-                   "refused; the sweep reaches LAPACK with a non-square Jacobian (exit 1)")
-def test_known_gap_rigid_axle_with_one_wheel_is_refused(tmp_path, capsys):
-    raw = _raw("suspensions", "axle_2s1c")
-    del raw["guided_body"]["wheels"][0]
-    path = tmp_path / "axle_2s1c.yaml"
-    path.write_text(yaml.safe_dump(raw, sort_keys=False))
-    rc, out, err = _run(capsys, ["kinematics", str(path), "--travel=-2:2:2", "--quiet"])
-    assert _classify_error(rc, out, err, [str(path)]) == "field"
 
 
 # --------------------------------------------------------------------------
@@ -497,16 +481,54 @@ def _argv(pairs):
     return [f"{opt}={val}" for opt, val in pairs]
 
 
+#: K&C columns that a one-point sweep leaves NaN (rates by differences).
+ONE_POINT_NAN = {"wheel_rate_N_per_mm", "ride_rate_N_per_mm", "roll_stiffness_Nm_per_deg"}
+
+
+def _option_baseline(argv):
+    """Non-finite CSV columns / JSON keys of the same command on a shipped
+    model with default values (e.g. a wheel rate undefined in a roll sweep,
+    a settling time undefined on a random road): allowed in the generated
+    run too."""
+    key = ("options",) + tuple(a for a in argv[:2]) + tuple(
+        a for a in argv if a.startswith(("--mode=", "--roll=")) and not a.startswith(
+            "--mode=bogus"))
+    if key not in _BASELINE:
+        base = [a.split("=")[0] + "=-2:2:2" if a.startswith("--roll=") else a
+                for a in key[1:]]
+        extra = {"kinematics": ["--travel=-2:2:2"] if not any(a.startswith("--roll=")
+                                                             for a in base) else [],
+                 "ride": ["--duration=0.05", "--quiet", "--no-plots"]}.get(argv[0], [])
+        found = set()
+        with _scratch("obase_") as d, contextlib.redirect_stdout(io.StringIO()):
+            outs = {"kinematics": ["--csv", f"{d}/b.csv"], "motion": ["--csv", f"{d}/b.csv"],
+                    "ride": ["--out", f"{d}/ride"]}.get(argv[0], [])
+            if main(base + extra + outs) == 0:
+                for p in d.rglob("*"):
+                    found |= _non_finite_csv(p) if p.suffix == ".csv" else \
+                        _non_finite_json(json.loads(p.read_text())) if p.suffix == ".json" \
+                        else set()
+        _BASELINE[key] = found
+    return _BASELINE[key]
+
+
 def _check_option_run(capsys, test, argv, broken, d, runner=main, prog="drake-susp",
                       pairs=()):
     rc, out, err = _run(capsys, argv, runner)
     if rc == 0:
-        for p in d.iterdir():
+        allowed = set(_option_baseline(argv))
+        if argv[0] == "ride":          # iso2631: NaN when a_w = 0 (no excitation yet)
+            allowed.add(".metrics.crest_factor")
+        for p in d.rglob("*"):
             if p.suffix == ".csv":
-                bad = _non_finite_csv(p) - {"roll_steer_coeff"}
+                if len(next(iter(read_columns_csv(p).values()))) == 1:
+                    allowed |= ONE_POINT_NAN          # a rate needs two sweep points
+                bad = _non_finite_csv(p) - allowed
                 assert not bad, f"non-finite columns {bad}"
-            elif p.suffix == ".json":                       # modal results
-                assert not _modal_non_finite(p), _modal_non_finite(p)
+            elif p.suffix == ".json":          # modal results; ride log and summary
+                bad = (_modal_non_finite(p) if p.parent == d else
+                       _non_finite_json(json.loads(p.read_text()))) - allowed
+                assert not bad, f"{p.name}: non-finite values {bad}"
         COUNTS[test, "ok"] += 1
     else:
         # the broken option by name ('--mode' or 'mode'), an output path by
@@ -616,36 +638,31 @@ def test_describe_options(capsys, data):
                           None if model in SUSPENSIONS else "field '", d)
 
 
-def _ride_module():
-    if "ride" not in _BASELINE:
-        spec = importlib.util.spec_from_file_location("ride_response",
-                                                      ROOT / "diagrams" / "ride_response.py")
-        mod = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(mod)
-        _BASELINE["ride"] = mod
-    return _BASELINE["ride"]
-
-
 @settings(max_examples=60, **PROFILE)
 @given(data=st.data())
 @_collecting
-def test_ride_response_options(capsys, data):
-    """Valid durations are at most 0.05 s (a run stays short)."""
-    ride = _ride_module()
+def test_ride_options(capsys, data):
+    """`drake-susp ride` (diagrams/ride_response.py is a thin wrapper of it);
+    valid durations are at most 0.05 s so that a run stays short."""
     with _scratch("ropt_") as d:
-        valid = {"--speed": _opt(st.floats(0.1, 100.0).map(repr)),
+        valid = {"--speed": _opt(st.floats(0.0, 100.0).map(repr)),
                  "--duration": st.floats(1e-3, 0.05).map(repr),
                  "--seed": _opt(st.integers(0, 2 ** 32 - 1).map(str)),
                  "--class": _opt(st.sampled_from(list("ABCDEFGH"))),
-                 "--out": st.just(f"{d}/r.csv")}
-        hostile = {"--speed": _hostile_number(0.1, 100.0),
+                 "--rate": _opt(st.floats(100.0, 2000.0).map(repr)),
+                 "--fade": _opt(st.floats(0.0, 20.0).map(repr)),
+                 "--out": st.just(f"{d}/ride")}
+        hostile = {"--speed": _hostile_number(0.0, 100.0),
                    "--duration": _hostile_number(1e-6, 1e5),
                    "--seed": st.one_of(st.integers(max_value=-1).map(str),
                                        st.integers(min_value=2 ** 32).map(str), NOT_NUMBERS),
                    "--class": st.sampled_from(["", "Z", "nan"]),
-                   "--out": _hostile_path(d, ".csv")}
+                   "--rate": _hostile_number(1.0, 1e5),
+                   "--fade": _hostile_number(0.0, 1e4),
+                   "--out": st.sampled_from(["", f"{d}/r.png", f"{d}/r.csv", f"{d}/missing/../r"])}
         pairs, broken = _draw_options(data, valid, hostile)
         if broken == "--class":
-            broken = "field 'road_class'"
-        _check_option_run(capsys, "options: ride_response", ["quarter_car"] + _argv(pairs),
-                          broken, d, ride.main, "ride_response", pairs=pairs)
+            broken = "class"
+        _check_option_run(capsys, "options: ride", ["ride", "quarter_car", "--quiet",
+                                                    "--no-plots"] + _argv(pairs),
+                          broken, d, pairs=pairs)

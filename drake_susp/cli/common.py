@@ -6,21 +6,22 @@ options and limits."""
 import argparse
 import math
 import re
+import sys
 
 import numpy as np
 
 from drake_susp.core.errors import UsageError
-from drake_susp.core.io import check_suffix
+from drake_susp.core.io import OUTPUT_SUFFIXES, check_suffix
 
 __all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL",
            "ArgumentParser", "bounded_float", "bounded_int", "range_option", "output_file",
-           "ENVELOPE", "MAX_SIMULATED_S", "MAX_STEPS", "check_simulation_size"]
+           "output_dir", "ENVELOPE", "MAX_SIMULATED_S", "MAX_STEPS", "check_simulation_size"]
 
 DEFAULT_TRAVEL = "-80:80:1"
 #: Largest number of sweep or motion samples a command accepts.
 MAX_POINTS = 1_000_001
 #: Options whose value may start with '-' (a negative range start).
-RANGE_OPTIONS = ("--travel", "--roll")
+RANGE_OPTIONS = ("--travel", "--roll", "--range")
 #: Longest simulated time [s] and most integrator steps a command starts
 #: (every step is logged: 1e7 steps of ~20 doubles is ~1.6 GB of log).
 MAX_SIMULATED_S = 1e5
@@ -39,6 +40,9 @@ ENVELOPE = {
     "duration": (1e-6, MAX_SIMULATED_S, "s", "a positive time, at most the simulation bound"),
     "dt": (1e-6, 10.0, "s", "a positive sample interval"),
     "speed": (0.1, 100.0, "m/s", "road-vehicle speed, 0.36 to 360 km/h"),
+    "ride_speed": (0.0, 100.0, "m/s", "road-vehicle speed up to 360 km/h; 0 stands still"),
+    "rate": (1.0, 1e5, "Hz", "a logging rate that resolves the ride and stays storable"),
+    "fade": (0.0, 1e4, "m", "a fade-in distance on a road"),
 }
 
 
@@ -102,9 +106,13 @@ def bounded_int(low, high, what):
     return parse
 
 
-def _range_values(text):
-    """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array; raises
-    ValueError with the reason."""
+def _range_values(text, what="range", note=None):
+    """'a:b:step' (or 'a:b' with step 1) -> numpy array from a to b
+    inclusive; raises ValueError with the reason.
+
+    When the step does not divide b - a, the range still closes at b with a
+    shorter last step, and ``note(message)`` (default: print to stderr)
+    says so."""
     parts = str(text).split(":")
     try:
         nums = [float(p) for p in parts]
@@ -123,13 +131,23 @@ def _range_values(text):
     n = int(np.floor(span + 1e-9)) + 1
     if n > MAX_POINTS:
         raise ValueError(f"{n} points is too many (at most {MAX_POINTS})")
-    return a + h * np.arange(n)
+    values = a + h * np.arange(n)
+    if abs(b - values[-1]) <= 1e-9 * h:
+        values[-1] = b                              # round-off: end exactly at b
+    elif b - values[-1] > 1e-9 * h:
+        last = b - values[-1]
+        values = np.append(values, b)
+        message = (f"note: --{what} {text}: the step does not divide the range; the last "
+                   f"step is {last:.6g} so that the range ends at {b:g}")
+        (note or (lambda m: print(m, file=sys.stderr)))(message)
+    return values
 
 
-def parse_range(text, what="travel"):
-    """'a:b:step' (or 'a:b' with step 1) -> inclusive numpy array."""
+def parse_range(text, what="travel", note=None):
+    """'a:b:step' (or 'a:b' with step 1) -> numpy array from a to b inclusive
+    (see :func:`_range_values`); a bad range is a :class:`UsageError`."""
     try:
-        return _range_values(text)
+        return _range_values(text, what, note)
     except ValueError as exc:
         raise UsageError(f"--{what} '{text}': {exc}") from None
 
@@ -141,7 +159,7 @@ def range_option(name):
         if not text.strip():
             raise argparse.ArgumentTypeError("'': empty value; expected start:stop:step")
         try:
-            values = _range_values(text)
+            values = _range_values(text, name)
         except ValueError as exc:
             raise argparse.ArgumentTypeError(f"'{text}': {exc}") from None
         for end in (values[0], values[-1]):
@@ -167,15 +185,27 @@ def output_file(fmt):
     return parse
 
 
-def check_simulation_size(duration_s, steps, what):
+def check_simulation_size(duration_s, steps, what, max_steps=MAX_STEPS):
     """Refuse a simulation longer than :data:`MAX_SIMULATED_S` or with more
-    than :data:`MAX_STEPS` (estimated) steps, before it starts."""
+    than ``max_steps`` (estimated) steps, before it starts."""
     if duration_s > MAX_SIMULATED_S:
         raise UsageError(f"{what}: {duration_s:g} s simulated is more than the bound "
                          f"{MAX_SIMULATED_S:g} s")
-    if steps > MAX_STEPS:
+    if steps > max_steps:
         raise UsageError(f"{what}: about {steps:.3g} steps is more than the bound "
-                         f"{MAX_STEPS:g} steps; shorten --duration")
+                         f"{max_steps:g} steps; shorten --duration")
+
+
+def output_dir(text):
+    """argparse ``type=`` for an output folder: not empty, and not named like
+    a file of one of the output formats (``--out r.png``)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("'': empty path; expected a folder")
+    for fmt, endings in OUTPUT_SUFFIXES.items():
+        if text.lower().endswith(endings):
+            raise argparse.ArgumentTypeError(f"{text}: expected a folder, not a {fmt} file "
+                                             "name (the outputs are written inside it)")
+    return text
 
 
 def join_range_options(argv):

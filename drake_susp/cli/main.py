@@ -3,8 +3,8 @@ modules and dispatches.
 
 Exit status 0 on success, 2 on bad input (one message on stderr, no
 traceback, no partial output file); 130, 143 or 129 after SIGINT, SIGTERM
-or SIGHUP (one line ``interrupted``, staged outputs removed).  Each subcommand lives in its own module
-``drake_susp.cli.<name>`` with ``add_parser(subparsers)``; the module imports
+or SIGHUP (one line ``interrupted``, staged outputs removed).  Each
+subcommand lives in its own module ``drake_susp.cli.<name>`` with ``add_parser(subparsers)``; the module imports
 only what building its parser needs, and its ``run(args)`` imports the
 analysis, so one subcommand never pays for another's imports.
 """
@@ -20,7 +20,8 @@ from drake_susp.core.interrupts import run_interruptible
 __all__ = ["main", "parse_range", "SUBCOMMANDS"]
 
 #: Subcommand modules, in help order.  A new analysis adds its name here.
-SUBCOMMANDS = ("kinematics", "describe", "motion", "modal")
+SUBCOMMANDS = ("kinematics", "describe", "motion", "modal", "compliance", "import_chrono",
+               "ride", "loads")
 
 
 def _parser():

@@ -11,9 +11,9 @@ extensions are checked first (--report .md, --json .json, --plot/--frf .png,
 .svg, .pdf, .jpg); all outputs are computed, staged to temporary files and
 renamed into place together only if every one was written, so bad input or
 an unwritable path leaves no partial output and existing files untouched.
-Bad input raises SuspensionDataError / UsageError (OSError for paths), which
-the top-level CLI turns into one line on stderr and exit status 2 (``main``
-here does the same when run on its own).
+Bad options raise UsageError, bad data files SuspensionDataError (OSError
+for paths), which the top-level CLI turns into one line on stderr and exit
+status 2 (``main`` here does the same when run on its own).
 """
 
 import json

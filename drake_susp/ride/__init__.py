@@ -4,7 +4,8 @@ Submodules:
     iso8608      road PSDs, class values/limits, profile synthesis;
     iso2631      frequency weightings and comfort metrics;
     frf          state-space FRFs and RMS response to random roads;
-    road_source  Drake LeafSystem giving road height/rate per wheel, bumps.
+    road         road specs and the Drake road source (MakeRoadSource);
+    road_source  the bump profile.
 
 Conventions and choices: docs/ride.md.
 """
@@ -19,5 +20,6 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".iso8608": ["N0", "ROAD_CLASS_GD0", "class_limits", "road_class_from_gd0",
                  "displacement_psd", "angular_psd", "temporal_psd", "band_variance",
                  "HarmonicRoadProfile", "random_road_profile", "synthesize_profile"],
-    ".road_source": ["RoadProfileSource", "BumpProfile", "bump_profile"],
+    ".road": ["RoadSpec", "parse_road_spec", "SampleRoad", "MakeRoadSource"],
+    ".road_source": ["BumpProfile", "bump_profile"],
 })

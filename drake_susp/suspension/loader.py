@@ -16,12 +16,15 @@ from drake_susp.core.yamlio import (INHERIT_ALIASES, INHERIT_KEY, read_with_exte
                                     resolve_data_file, shipped_names)
 from drake_susp.suspension.spec import (FORCE_TYPES, LINK_TYPES, ForceElement, GuidedBody, Link,
                    MassElement, SuspensionSpec, Wheel)
+from drake_susp.suspension.extras import (ALIGNMENT_KEYS, parse_alignment, parse_bushings,
+                                          parse_vehicle)
 
 __all__ = ["load_suspension", "shipped_models", "resolve_model_path"]
 
 _TOP_KEYS = {"name", "template", "description", "source", "units", "axes", "side",
              "mobility", "hardpoints", "guided_body", "links", "force_elements",
-             "steering", "hardpoint_offsets", INHERIT_KEY, *INHERIT_ALIASES}
+             "steering", "hardpoint_offsets", "load_cases", "vehicle", "bushings",
+             INHERIT_KEY, *INHERIT_ALIASES}
 _VARIANT_KEYS = {"name", "description", "source", "units", "axes", "hardpoint_offsets",
                  INHERIT_KEY, *INHERIT_ALIASES}
 _SOURCE_KEYS = {"citation", "choices", "licence"}
@@ -30,12 +33,13 @@ _UNIT_KEYS = {"length": "length", "inertia": "inertia", "stiffness": "stiffness"
               "damping": "damping", "torsional_stiffness": "torsional_stiffness"}
 _GUIDED_KEYS = {"name", "origin", "wheels", "mass_elements", "kingpin",
                 "track_alteration_point"}
-_WHEEL_KEYS = {"side", "wheel_center", "spin_axis", "loaded_radius"}
+_WHEEL_KEYS = {"side", "wheel_center", "spin_axis", "loaded_radius", *ALIGNMENT_KEYS}
 _MASS_KEYS = {"name", "mass", "com", "inertia"}
 _LINK_KEYS = {"name", "type", "chassis", "guided", "mass", "com", "inertia", "steer",
               "top_mount"}
 _FORCE_KEYS = {"name", "type", "chassis", "body", "point", "link", "stiffness",
                "free_length", "damping"}
+_LOAD_CASE_KEYS = {"corner_mass", "lateral_g", "longitudinal_g", "support"}
 _INERTIA_KEYS = {"frame", "moments", "tensor", "reference_direction", "units"}
 _TEMPLATES = {"independent": 1, "rigid_axle": 2}
 _LINE = {"chassis", "body", "point"}
@@ -250,6 +254,11 @@ class _Parser(Checker):
         self.source_points = {k: self.vector(v, f"hardpoints.{k}") for k, v in hp.items()}
         self.points = {k: self.to_iso(v) for k, v in self.source_points.items()}
         guided = self.guided_body(self.require(raw, "guided_body", ""))
+        sides = sorted(w.side for w in guided.wheels)
+        if (len(sides) != 1) if template == "independent" else (sides != ["left", "right"]):
+            need = "one wheel" if template == "independent" else "a left and a right wheel"
+            self.fail("guided_body.wheels", f"a '{template}' suspension needs {need}, "
+                      f"got {', '.join(sides)}")
         links = self.links(self.require(raw, "links", ""), guided)
         forces = self.forces(self.sequence(raw.get("force_elements") or [], "force_elements",
                                            what="force elements"), guided, links)
@@ -278,7 +287,43 @@ class _Parser(Checker):
             rack_direction=rack, description=str(raw.get("description", "")).strip(),
             citation=str(source.get("citation", "")).strip(),
             choices=str(source.get("choices", "")).strip(),
-            extra={"variant_of": raw.get("_variant_of")})
+            extra={"variant_of": raw.get("_variant_of"),
+                   "load_cases": self.load_cases(raw.get("load_cases"), forces),
+                   **self.extras(raw, links)})
+
+    def load_cases(self, raw, forces):
+        """Static load-case data: corner mass [kg] per wheel, the lateral and
+        longitudinal levels [g], and the supports that carry the load (force
+        element names, or lines {name, chassis, guided} of points)."""
+        if raw is None:
+            return None
+        where = "load_cases"
+        self.check_keys(raw, _LOAD_CASE_KEYS, where)
+        out = {"corner_mass_kg": self.number(self.require(raw, "corner_mass", where),
+                                             f"{where}.corner_mass", positive=True),
+               "lateral_g": self.number(raw.get("lateral_g", 0.8), f"{where}.lateral_g"),
+               "longitudinal_g": self.number(raw.get("longitudinal_g", 0.8),
+                                             f"{where}.longitudinal_g"),
+               "support": []}
+        names = {f.name for f in forces if f.type in ("spring", "spring_damper")}
+        for i, item in enumerate(raw.get("support") or []):
+            w = f"{where}.support[{i}]"
+            if isinstance(item, str):
+                if item not in names:
+                    self.fail(w, f"'{item}' is not a spring of this file ({sorted(names)})")
+                out["support"].append({"name": item})
+                continue
+            self.check_keys(item, {"name", "chassis", "guided"}, w)
+            out["support"].append({"name": self.text(self.require(item, "name", w), f"{w}.name"),
+                                   "chassis": self.point_ref(self.require(item, "chassis", w),
+                                                             f"{w}.chassis"),
+                                   "guided": self.point_ref(self.require(item, "guided", w),
+                                                            f"{w}.guided")})
+        return out
+
+    def extras(self, raw, links):
+        """Optional blocks (suspension.extras): vehicle data and bushings."""
+        return {"vehicle": parse_vehicle(self, raw), "bushings": parse_bushings(self, raw, links)}
 
     def guided_body(self, g):
         where = "guided_body"
@@ -292,7 +337,9 @@ class _Parser(Checker):
             side = self.text(self.require(w, "side", ww), f"{ww}.side", choices=("left", "right"))
             sigma = 1.0 if side == "left" else -1.0
             c_name = self.point_name(self.require(w, "wheel_center", ww), f"{ww}.wheel_center")
-            a = self.direction(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
+            a = parse_alignment(self, w, ww, sigma)
+            if a is None:
+                a = self.direction(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
             if np.linalg.norm(a) < 1e-12:
                 self.fail(f"{ww}.spin_axis", "zero vector")
             a = a / np.linalg.norm(a)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from drake_susp.cli.common import ENVELOPE, MAX_SIMULATED_S, MAX_STEPS
+from drake_susp.cli.common import ENVELOPE, MAX_SIMULATED_S
 from drake_susp.cli.main import main
 from drake_susp.core.interrupts import Interrupted, deferred_signals, run_interruptible
 from drake_susp.core.io import staged_outputs
@@ -100,43 +100,31 @@ def ride():
     (["--duration", "1e9"], "--duration"),
     (["--speed", "1e300", "--duration", "0.5"], "--speed"),
     (["--out", "r.png"], "--out"),
+    (["--out=r.csv"], "--out"),
     (["--out="], "empty"),
     (["--seed", "-1"], "--seed"),
     (["--duration", "inf"], "finite"),
+    (["--rate", "1e9"], "--rate"),
+    (["--fade", "nan"], "--fade"),
 ])
 def test_ride_response_options(capsys, tmp_path, monkeypatch, ride, argv, needle):
+    """diagrams/ride_response.py is `drake-susp ride` with defaults."""
     monkeypatch.chdir(tmp_path)
-    line = _one_line(capsys, ride.main(argv), "ride_response")
+    line = _one_line(capsys, ride.main(argv))
     assert needle in line, line
     assert list(tmp_path.iterdir()) == []
 
 
-def test_ride_simulation_longer_than_the_step_bound_is_refused_first(capsys, tmp_path,
-                                                                     monkeypatch, ride):
-    """Inside the duration envelope but over the step bound: refused before
-    any plant is built, with the bound in the message."""
-    monkeypatch.chdir(tmp_path)
-    steps = ride.estimated_steps(100.0, 1e4)
-    assert steps > MAX_STEPS and 1e4 <= MAX_SIMULATED_S
-    line = _one_line(capsys, ride.main(["--speed", "100", "--duration", "1e4"]),
-                     "ride_response")
-    assert f"{MAX_STEPS:g}" in line and "steps" in line
+def test_ride_simulation_longer_than_the_step_bound_is_refused_first(capsys, tmp_path, ride):
+    """Inside the duration envelope but over the step bound (every fixed
+    step of 1/rate is logged): refused before any plant is built, with the
+    bound in the message."""
+    from drake_susp.cli.ride import MAX_LOG_SAMPLES
+    assert 1e4 * 1000 > MAX_LOG_SAMPLES and 1e4 <= MAX_SIMULATED_S
+    line = _one_line(capsys, ride.main(["quarter_car", "--duration", "1e4", "--out",
+                                        str(tmp_path / "out")]))
+    assert f"{MAX_LOG_SAMPLES:g} steps" in line
     assert list(tmp_path.iterdir()) == []
-
-
-def test_step_estimate_is_conservative_but_not_absurd(ride):
-    """The estimate that the bound is checked against, against the steps a
-    short simulation really logs (one sample per integrator step): not
-    fewer, and within a factor of ten."""
-    from pydrake.systems.analysis import Simulator
-    from drake_susp.ride.response import MakeRideSimulationDiagram
-
-    sim = MakeRideSimulationDiagram("quarter_car", "C", 20.0, 0)
-    simulator = Simulator(sim.diagram)
-    simulator.get_mutable_integrator().set_target_accuracy(1e-6)
-    simulator.AdvanceTo(0.3)
-    steps = sim.state_logger.FindLog(simulator.get_context()).sample_times().size
-    assert steps <= ride.estimated_steps(20.0, 0.3) <= 10 * steps
 
 
 def test_inside_the_envelope_still_runs(tmp_path):
@@ -335,33 +323,22 @@ def test_signal_during_a_long_sweep(tmp_path, sig, status):
 
 
 def test_signal_during_a_drake_simulation(tmp_path):
-    """SIGINT while the Simulator advances in C++ (calling back into the
-    Python road source): same clean end."""
-    out = tmp_path / "out.csv"
+    """SIGINT while the Simulator advances in C++ (a 1000 s ride, about two
+    minutes of work), a few seconds in: same clean end, no output folder."""
+    out = tmp_path / "out"
     proc = subprocess.Popen([sys.executable, str(ROOT / "diagrams" / "ride_response.py"),
-                             "quarter_car", "--duration", "1000", "--out", str(out)],
+                             "quarter_car", "--duration", "1000", "--no-plots", "--quiet",
+                             "--out", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        assert _wait_for_temp(proc, tmp_path), proc.communicate()
-        time.sleep(0.5)
+        time.sleep(4.0)
+        assert proc.poll() is None, proc.communicate()
         proc.send_signal(signal.SIGINT)
         stdout, stderr = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()
     assert proc.returncode == 130, stderr
-    assert stderr.strip().splitlines()[-1] == "ride_response: interrupted (SIGINT)"
+    assert stderr.strip().splitlines() == ["drake-susp: interrupted (SIGINT)"]
     assert "Traceback" not in stderr
     assert list(tmp_path.iterdir()) == []
-
-
-def test_model_with_no_ball_constraint_is_a_mobility_error(capsys, tmp_path):
-    """Found by the property tests: a MacPherson file left with only its
-    strut has no loop closure; the assembly must not reduce an empty
-    residual (ValueError, exit 1) but report the mobility by name."""
-    from conftest import _shipped_raw, _write_yaml
-    raw = _shipped_raw("macpherson_405")
-    raw["links"] = [l for l in raw["links"] if l["name"] == "strut"]
-    path = _write_yaml(tmp_path, "strut_only", raw)
-    line = _one_line(capsys, main(["kinematics", str(path), "--travel=-2:2:2", "--quiet"]))
-    assert str(path) in line and "field 'mobility'" in line

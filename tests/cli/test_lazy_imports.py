@@ -55,7 +55,8 @@ def test_package_root_imports_no_drake():
     assert r.stdout.split() == ["False", "False"]
 
 
-@pytest.mark.parametrize("package", ["drake_susp", "drake_susp.vehicle", "drake_susp.ride"])
+@pytest.mark.parametrize("package", ["drake_susp", "drake_susp.suspension", "drake_susp.kinematics",
+                                     "drake_susp.vehicle", "drake_susp.ride", "drake_susp.viz"])
 def test_every_public_name_resolves(package):
     mod = importlib.import_module(package)
     for name in mod.__all__:
@@ -72,3 +73,12 @@ def test_readme_import_line():
     from drake_susp.kinematics.motion import RunMotionAnalysis as direct
     assert RunMotionAnalysis is direct
     assert callable(MakeSuspensionModel) and callable(RunKinematicSweep)
+
+
+def test_building_the_parser_imports_no_analysis():
+    """`drake-susp --help` and argument errors cost no Drake, scipy or matplotlib."""
+    r = subprocess.run([sys.executable, "-c", "import sys; from drake_susp.cli.main import "
+                        "_parser; _parser(); print(sorted(m for m in sys.modules "
+                        "if m.split('.')[0] in ('pydrake', 'scipy', 'matplotlib', 'yaml')))"],
+                       capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "[]"

@@ -54,11 +54,14 @@ def test_vehicle_layout_uses_the_same_types():
     assert sorted(s.wheel for s in tyres) == ["FL", "FR", "RL", "RR"]
     assert all(s.stiffness_N_per_m == vp_params["cgz"] for s in tyres)
     vp = MakeVehiclePlant(vp_params)
+    lines = [s for s in layout.springs if s.role != "tyre"]   # tyres: thin-disc model
     drake = _drake_elements(vp.plant, LinearSpringDamper)
     assert [(d.stiffness(), d.damping()) for d in drake] == \
-        [(s.stiffness_N_per_m, s.damping_N_s_per_m) for s in layout.springs]
+        [(s.stiffness_N_per_m, s.damping_N_s_per_m) for s in lines]
+    assert sorted(w.params.radial_stiffness_N_per_m for w in vp.tyres) == \
+        sorted(s.stiffness_N_per_m for s in tyres)
     # unstressed build: each free length is the design length of its line
-    for s, d in zip(layout.springs, drake):
+    for s, d in zip(lines, drake):
         L = np.linalg.norm(layout.point(s.body_B, s.p_BQ) - layout.point(s.body_A, s.p_AP))
         assert d.free_length() == pytest.approx(L, rel=1e-14)
     assert len(_drake_elements(vp.plant, PrismaticSpring)) == len(layout.joint_springs)

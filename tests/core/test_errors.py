@@ -41,6 +41,11 @@ def test_other_errors_are_bugs_exit_1_with_traceback(capsys, exc):
     assert "internal error" in err and "bug" in err
 
 
+def test_interrupt_is_status_130(capsys):
+    assert run_reporting_errors("prog", _raiser(KeyboardInterrupt())) == 130
+    assert capsys.readouterr().err == "prog: interrupted\n"
+
+
 def test_return_value_is_the_exit_status():
     assert run_reporting_errors("prog", lambda: None) == 0
     assert run_reporting_errors("prog", lambda a: a, 3) == 3
@@ -92,3 +97,23 @@ def test_unparsable_sdf_is_a_data_error_naming_the_sdf(tmp_path):
     with pytest.raises(SuspensionDataError) as info:
         LoadSdfSuspensionModel("five_link", sdf_path=path)
     assert info.value.source == str(path)
+
+
+def test_vehicle_file_drake_rejects_is_exit_2_naming_the_file(tmp_path):
+    """A body yaw inertia above the sum of the other two (5000 > 430 + 1800
+    kg*m^2) passes the parameter checks but not Drake's physical-validity
+    check: one line naming the file, exit 2, no traceback."""
+    import shutil
+    from drake_susp.vehicle.params import DATA_DIR
+    shutil.copy(DATA_DIR / "kunchev_base.yaml", tmp_path / "kunchev_base.yaml")
+    text = (DATA_DIR / "kunchev_fig1.yaml").read_text()
+    path = tmp_path / "bad_yaw.yaml"
+    path.write_text(text.replace("parameters:\n", "parameters:\n  J0z: 5000.0\n", 1))
+    r = subprocess.run([sys.executable, "-m", "drake_susp.cli.main", "modal", str(path),
+                        "--no-ride"], capture_output=True, text=True)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"drake-susp: error: {path}: ")
+    # the loader's inertia check (branch loader) now refuses it before Drake does
+    assert ("PhysicallyValid" in r.stderr or "not those of a rigid body" in r.stderr) \
+        and "Traceback" not in r.stderr
+    assert r.stderr.count("\n") == 1
