@@ -645,14 +645,16 @@ def test_ride_options(capsys, data):
     """`drake-susp ride` (diagrams/ride_response.py is a thin wrapper of it);
     valid durations are at most 0.05 s so that a run stays short."""
     with _scratch("ropt_") as d:
-        valid = {"--speed": _opt(st.floats(0.0, 100.0).map(repr)),
+        valid = {"--speed": _opt(st.one_of(st.just(0.0), st.floats(0.1, 100.0)).map(repr)),
                  "--duration": st.floats(1e-3, 0.05).map(repr),
                  "--seed": _opt(st.integers(0, 2 ** 32 - 1).map(str)),
                  "--class": _opt(st.sampled_from(list("ABCDEFGH"))),
                  "--rate": _opt(st.floats(100.0, 2000.0).map(repr)),
                  "--fade": _opt(st.floats(0.0, 20.0).map(repr)),
                  "--out": st.just(f"{d}/ride")}
-        hostile = {"--speed": _hostile_number(0.0, 100.0),
+        hostile = {"--speed": st.one_of(_hostile_number(0.1, 100.0).filter(
+                                                  lambda t: t not in ("0.0", "-0.0")),
+                                              st.just("1e-300")),
                    "--duration": _hostile_number(1e-6, 1e5),
                    "--seed": st.one_of(st.integers(max_value=-1).map(str),
                                        st.integers(min_value=2 ** 32).map(str), NOT_NUMBERS),

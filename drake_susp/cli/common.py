@@ -40,7 +40,7 @@ ENVELOPE = {
     "duration": (1e-6, MAX_SIMULATED_S, "s", "a positive time, at most the simulation bound"),
     "dt": (1e-6, 10.0, "s", "a positive sample interval"),
     "speed": (0.1, 100.0, "m/s", "road-vehicle speed, 0.36 to 360 km/h"),
-    "ride_speed": (0.0, 100.0, "m/s", "road-vehicle speed up to 360 km/h; 0 stands still"),
+    "ride_speed": (0.1, 100.0, "m/s", "road-vehicle speed, 0.36 to 360 km/h, or 0 to stand"),
     "rate": (1.0, 1e5, "Hz", "a logging rate that resolves the ride and stays storable"),
     "fade": (0.0, 1e4, "m", "a fade-in distance on a road"),
 }
@@ -83,11 +83,13 @@ def _check_envelope(value, name, text):
             f"{text!r} {unit} is outside the envelope [{lo:g}, {hi:g}] {unit} ({why})")
 
 
-def bounded_float(name):
-    """argparse ``type=`` for a finite float inside ``ENVELOPE[name]``."""
+def bounded_float(name, allow_zero=False):
+    """argparse ``type=`` for a finite float inside ``ENVELOPE[name]`` (or
+    exactly 0 with ``allow_zero``)."""
     def parse(text):
         value = _number(text)
-        _check_envelope(value, name, text)
+        if not (allow_zero and value == 0.0):
+            _check_envelope(value, name, text)
         return value
 
     parse.__name__ = name

@@ -11,8 +11,8 @@ model for comparison) and DIR/ride.png, all together or not at all.
 Logic: drake_susp.dynamics.vehicle_ride.
 """
 
-from drake_susp.cli.common import (ENVELOPE, bounded_float, bounded_int,
-                                   check_simulation_size, output_dir)
+from drake_susp.cli.common import (bounded_float, bounded_int, check_simulation_size,
+                                   output_dir)
 
 __all__ = ["add_parser", "run"]
 
@@ -31,7 +31,7 @@ def add_parser(sub):
                    help="ISO 8608 fade-in distance [m] (default 5)")
     p.add_argument("--road", help="any road spec instead of the ISO road, e.g. "
                                   "bump:height_mm=80:length_m=0.5:side=left")
-    p.add_argument("--speed", type=bounded_float("ride_speed"), default=20.0, help="[m/s]")
+    p.add_argument("--speed", type=bounded_float("ride_speed", allow_zero=True), default=20.0, help="[m/s]")
     p.add_argument("--duration", type=bounded_float("duration"), default=5.0, help="[s]")
     p.add_argument("--model", default="linear", choices=["linear", "full"],
                    help="linearised vehicle (default) or the full plant with lift-off")
@@ -73,8 +73,7 @@ def run(args):
                             args.rate, progress=ProgressBar(label, enabled=not args.quiet))
     summary = {"metrics": res.metrics.to_dict(), "real_time_factor": res.real_time_factor,
                "steps": res.steps, "wall_time_s": res.wall_time_s}
-    if road.kind == "iso8608" and args.speed >= ENVELOPE["speed"][0]:
-        # the PSD route integrates over the ISO band at n V: not for V ~ 0
+    if road.kind == "iso8608" and args.speed > 0:
         from drake_susp.ride.response import MakeRoadInputModel, ride_rms
 
         rr = ride_rms(MakeRoadInputModel(res.linear_model), road.road_class, args.speed)
