@@ -15,7 +15,7 @@ from drake_susp.core.io import OUTPUT_SUFFIXES, check_suffix
 
 __all__ = ["parse_range", "join_range_options", "MAX_POINTS", "DEFAULT_TRAVEL",
            "ArgumentParser", "bounded_float", "bounded_int", "range_option", "output_file",
-           "output_dir", "ENVELOPE", "MAX_SIMULATED_S", "MAX_STEPS", "check_simulation_size"]
+           "output_dir", "check_envelope", "ENVELOPE", "MAX_SIMULATED_S", "MAX_STEPS", "check_simulation_size"]
 
 DEFAULT_TRAVEL = "-80:80:1"
 #: Largest number of sweep or motion samples a command accepts.
@@ -43,6 +43,8 @@ ENVELOPE = {
     "ride_speed": (0.1, 100.0, "m/s", "road-vehicle speed, 0.36 to 360 km/h, or 0 to stand"),
     "rate": (1.0, 1e5, "Hz", "a logging rate that resolves the ride and stays storable"),
     "fade": (0.0, 1e4, "m", "a fade-in distance on a road"),
+    "force": (-1e5, 1e5, "N or N*m", "a wheel load beyond ten tonnes"),
+    "radius": (50.0, 1500.0, "mm", "a road-vehicle tyre's loaded radius"),
 }
 
 
@@ -81,6 +83,15 @@ def _check_envelope(value, name, text):
     if not lo <= value <= hi:
         raise argparse.ArgumentTypeError(
             f"{text!r} {unit} is outside the envelope [{lo:g}, {hi:g}] {unit} ({why})")
+
+
+def check_envelope(value, name, what):
+    """Raise :class:`UsageError` ``what: ...`` unless ``value`` is finite and
+    inside ``ENVELOPE[name]`` (for numbers parsed inside a spec string)."""
+    try:
+        _check_envelope(float(value), name, str(value))
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(f"{what} {exc}") from None
 
 
 def bounded_float(name, allow_zero=False):

@@ -1,10 +1,8 @@
 """`drake-susp compliance`: static K&C load cases with bushings, chassis fixed."""
 
-import numpy as np
-
-from drake_susp.cli.common import parse_range
+from drake_susp.cli.common import bounded_float, output_file, range_option
 from drake_susp.core.errors import UsageError
-from drake_susp.core.io import check_suffix, staged_outputs
+from drake_susp.core.io import staged_outputs
 
 __all__ = ["add_parser", "run"]
 
@@ -19,17 +17,17 @@ def add_parser(sub):
                         "patch), longitudinal (+x at the wheel centre), aligning (+z moment "
                         "at the contact patch, N*m), vertical (+z at the contact patch, "
                         "travel free)")
-    c.add_argument("--force", type=float, default=1000.0,
+    c.add_argument("--force", type=bounded_float("force"), default=1000.0,
                    help="load [N, or N*m for aligning] for the JSON report (default 1000)")
-    c.add_argument("--travel", type=float, default=0.0,
+    c.add_argument("--travel", type=bounded_float("travel"), default=0.0,
                    help="wheel travel [mm] at which the rig holds the wheel (default 0)")
-    c.add_argument("--range", default=None,
+    c.add_argument("--range", default=None, type=range_option("force"),
                    help="load sweep start:stop:step [N or N*m] for the CSV")
     c.add_argument("--no-preload", action="store_true",
                    help="springs unstressed at the reference pose (default: design preload "
                         "carried by the joints)")
-    c.add_argument("--json", help="write the report at --force here")
-    c.add_argument("--csv", help="write the load sweep (--range) here")
+    c.add_argument("--json", type=output_file("json"), help="write the report at --force here")
+    c.add_argument("--csv", type=output_file("csv"), help="write the load sweep (--range) here")
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=run)
     return c
@@ -41,13 +39,9 @@ def run(args):
     from drake_susp.kinematics.compliance import RunCompliance
     from drake_susp.suspension.model import MakeSuspensionModel
 
-    check_suffix(args.json, (".json",), "--json")
-    check_suffix(args.csv, (".csv",), "--csv")
     if args.csv and args.range is None:
         raise UsageError("--csv writes a load sweep: give --range start:stop:step")
-    if not np.isfinite([args.force, args.travel]).all():
-        raise UsageError("--force and --travel must be finite numbers")
-    loads = parse_range(args.range, "range") if args.range is not None else None
+    loads = args.range
     model = MakeSuspensionModel(args.model)
     travel = args.travel * 1e-3
     preload = not args.no_preload

@@ -1,7 +1,7 @@
 """`drake-susp import-chrono`: convert a Project Chrono suspension JSON file."""
 
-from drake_susp.core.errors import UsageError
-from drake_susp.core.io import check_suffix, staged_outputs
+from drake_susp.cli.common import bounded_float, output_file
+from drake_susp.core.io import staged_outputs
 
 __all__ = ["add_parser", "run"]
 
@@ -11,9 +11,10 @@ def add_parser(sub):
                        help="convert a Chrono suspension JSON file into a hardpoint YAML file")
     p.add_argument("file", help="Chrono suspension JSON (DoubleWishbone, DoubleWishboneReduced, "
                                 "MacPhersonStrut, MultiLink, SolidAxle)")
-    p.add_argument("--out", required=True, help="the YAML file to write")
+    p.add_argument("--out", type=output_file("yaml"), required=True,
+                   help="the YAML file to write")
     p.add_argument("--name", help="model name (default from the file name)")
-    p.add_argument("--loaded-radius", type=float, default=309.9,
+    p.add_argument("--loaded-radius", type=bounded_float("radius"), default=309.9,
                    help="rigid-tyre loaded radius [mm] (default 309.9, Chrono's generic "
                         "Fiala tyre)")
     p.set_defaults(func=run)
@@ -28,9 +29,6 @@ def run(args):
     from drake_susp.suspension.chrono import chrono_to_yaml
     from drake_susp.suspension.model import MakeSuspensionModel
 
-    check_suffix(args.out, (".yaml", ".yml"), "--out")
-    if not (np.isfinite(args.loaded_radius) and args.loaded_radius > 0):
-        raise UsageError(f"--loaded-radius {args.loaded_radius}: expected a positive number [mm]")
     text = chrono_to_yaml(args.file, args.loaded_radius * 1e-3, args.name)
     with staged_outputs(args.out) as tmp:
         path = tmp[args.out]

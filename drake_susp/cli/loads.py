@@ -5,11 +5,13 @@
 import numpy as np
 
 from drake_susp.core.errors import UsageError
-from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
+from drake_susp.cli.common import check_envelope, output_file
+from drake_susp.core.io import staged_outputs
 
 __all__ = ["add_parser", "run", "parse_motion"]
 
 _MOTION_KEYS = {"amplitude_mm": 80.0, "omega": 5.0, "duration_s": None, "samples": 1001}
+_MOTION_ENVELOPE = {"amplitude_mm": "amplitude", "omega": "omega", "duration_s": "duration"}
 #: Largest sample count (the batched solver holds a few kB per sample).
 MAX_SAMPLES = 20001
 
@@ -28,9 +30,9 @@ def add_parser(sub):
                    help="where the road force acts (default: the contact patch)")
     p.add_argument("--joints", help="comma-separated joints to output (default all; "
                                     "MacPherson: Fallah's A0, A, B0, B, C0, C, J also)")
-    p.add_argument("--csv", help="--motion: write the reaction time histories here")
-    p.add_argument("--plot", help="--motion: write reactions against time here (PNG/SVG/PDF)")
-    p.add_argument("--json", help="write the load-case table (--case) or the peaks (--motion)")
+    p.add_argument("--csv", type=output_file("csv"), help="--motion: write the reaction time histories here")
+    p.add_argument("--plot", type=output_file("image"), help="--motion: write reactions against time here (PNG/SVG/PDF)")
+    p.add_argument("--json", type=output_file("json"), help="write the load-case table (--case) or the peaks (--motion)")
     p.set_defaults(func=run)
     return p
 
@@ -53,6 +55,8 @@ def parse_motion(text):
             raise UsageError(f"--motion '{text}': {key} '{value}' is not a number") from None
         if not np.isfinite(out[key]):
             raise UsageError(f"--motion '{text}': {key} must be finite")
+        if key in _MOTION_ENVELOPE:
+            check_envelope(out[key], _MOTION_ENVELOPE[key], f"--motion '{text}': {key}")
     if out["omega"] <= 0:
         raise UsageError(f"--motion '{text}': omega must be positive")
     if out["duration_s"] is None:
@@ -71,9 +75,6 @@ def run(args):
 
     if (args.motion is None) == (args.case is None):
         raise UsageError("give exactly one of --motion (time history) or --case (load case)")
-    check_suffix(args.plot, IMAGE_SUFFIXES, "--plot")
-    check_suffix(args.csv, (".csv",), "--csv")
-    check_suffix(args.json, (".json",), "--json")
     if args.case is not None and (args.csv or args.plot):
         raise UsageError("--case writes a table: use --json (--csv and --plot go with --motion)")
     motion = parse_motion(args.motion) if args.motion else None

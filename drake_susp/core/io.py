@@ -17,7 +17,7 @@ IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg")
 #: Output format -> the file endings an output of that format must have.
 OUTPUT_SUFFIXES = {"csv": (".csv",), "image": IMAGE_SUFFIXES, "html": (".html", ".htm"),
                    "json": (".json",), "markdown": (".md", ".markdown", ".txt"),
-                   "parquet": (".parquet",), "sdf": (".sdf",)}
+                   "parquet": (".parquet",), "sdf": (".sdf",), "yaml": (".yaml", ".yml")}
 
 
 @contextlib.contextmanager

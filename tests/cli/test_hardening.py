@@ -342,3 +342,23 @@ def test_signal_during_a_drake_simulation(tmp_path):
     assert stderr.strip().splitlines() == ["drake-susp: interrupted (SIGINT)"]
     assert "Traceback" not in stderr
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["compliance", "macpherson_405", "--case", "lateral", "--force", "1e300"], "--force"),
+    (["compliance", "macpherson_405", "--case", "lateral", "--travel", "nan"], "--travel"),
+    (["compliance", "macpherson_405", "--case", "lateral", "--range=0:1e9:1e-3"], "--range"),
+    (["compliance", "macpherson_405", "--case", "lateral", "--json", "c.csv"], "--json"),
+    (["import-chrono", "x.json", "--out", "y.png"], "--out"),
+    (["import-chrono", "x.json", "--out", "y.yaml", "--loaded-radius", "-1"],
+     "--loaded-radius"),
+    (["loads", "macpherson_405", "--motion", "sine:amplitude_mm=1e300:omega=5"], "amplitude"),
+    (["loads", "macpherson_405", "--motion", "sine:amplitude_mm=10:omega=1e9"], "omega"),
+    (["loads", "macpherson_405", "--case", "all", "--json", "l.csv"], "--json"),
+])
+def test_later_subcommands_guard_their_options(capsys, tmp_path, monkeypatch, argv, needle):
+    """compliance, import-chrono and loads: the same envelopes and suffix checks."""
+    monkeypatch.chdir(tmp_path)
+    line = _one_line(capsys, main(argv))
+    assert needle in line, line
+    assert list(tmp_path.iterdir()) == []
