@@ -362,3 +362,23 @@ def test_later_subcommands_guard_their_options(capsys, tmp_path, monkeypatch, ar
     line = _one_line(capsys, main(argv))
     assert needle in line, line
     assert list(tmp_path.iterdir()) == []
+
+
+def test_interrupted_progress_bar_is_closed_before_the_message(capsys):
+    """The 'interrupted' line gets a line of its own: an open progress bar
+    is finished first (tqdm would otherwise redraw it after the message)."""
+    import io
+    from drake_susp.core.progress import ProgressBar
+
+    stream = io.StringIO()
+
+    def work():
+        bar = ProgressBar("sweep", stream=stream, interval=0.0)
+        bar(3, 10)
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(5)
+
+    assert run_interruptible("prog", work) == 143
+    assert not list(ProgressBar._open)
+    assert stream.getvalue().endswith("\n")             # the bar's line was ended
+    assert capsys.readouterr().err.strip().splitlines() == ["prog: interrupted (SIGTERM)"]
