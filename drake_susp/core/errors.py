@@ -8,6 +8,8 @@ import contextlib
 import sys
 import traceback
 
+from drake_susp.core.interrupts import Interrupted
+
 __all__ = [
     "run_reporting_errors",
     "drake_model_errors",
@@ -91,7 +93,9 @@ def run_reporting_errors(prog, func, *args):
         # One line: Drake's own messages can span several.
         print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        if isinstance(exc, Interrupted):
+            raise                     # run_interruptible reports it (128 + signal)
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
     except Exception:
