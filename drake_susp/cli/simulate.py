@@ -2,10 +2,12 @@
 
     drake-susp simulate MODEL --road sine:amplitude_mm=40:wavelength_m=5 --speed 10
                         --duration 3 --out DIR [--html] [--dt 0.001] [--log-rate 1000]
-                        [--drop-mm 0] [--rig RIG.yaml]
+                        [--drop-mm 0]
 
-MODEL is a suspension with a shipped rig file (five_link,
-five_link_lamat_variant, macpherson_405) or a rig YAML path.  Writes
+MODEL is an independent suspension (five_link, five_link_lamat_variant,
+macpherson_405, double_wishbone, or a hardpoint YAML path) whose file gives
+the static corner load (load_cases.corner_mass) and the tyre
+(vehicle.tyre_vertical_stiffness/_damping).  Writes
 DIR/log.csv, DIR/log.json, DIR/summary.json (metrics), DIR/response.png
 and, with --html, DIR/animation.html; prints the metrics.  The time step is
 checked against the stiffest element before the run; a diverging run (NaN,
@@ -26,7 +28,7 @@ def add_parser(subparsers):
     p = subparsers.add_parser("simulate", help="quarter-car time simulation on a road",
                               description=__doc__.split("\n\n")[0],
                               formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("model", help="suspension with a shipped rig (five_link, ...) or rig YAML")
+    p.add_argument("model", help="independent suspension (five_link, ...) or hardpoint YAML")
     p.add_argument("--road", default="flat",
                    help="road spec, e.g. sine:amplitude_mm=40:wavelength_m=5, "
                         "bump:height_mm=80:length_m=0.5, bumpy, flat (default flat)")
@@ -39,7 +41,6 @@ def add_parser(subparsers):
                    help="logging rate [Hz] (default 1000)")
     p.add_argument("--drop-mm", type=float, default=0.0,
                    help="start the whole corner this far above design [mm] (default 0)")
-    p.add_argument("--rig", help="rig YAML overriding the shipped one (corner mass, tyre)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
     return p
@@ -75,7 +76,7 @@ def run(args):
     if out.exists() and not out.is_dir():
         raise OSError(f"cannot write {out}: not a directory")
     road = parse_road_spec(args.road)
-    rig = MakeQuarterCarDiagram(args.model, rig=args.rig, road=road, speed_mps=args.speed,
+    rig = MakeQuarterCarDiagram(args.model, road=road, speed_mps=args.speed,
                                 duration_s=args.duration, time_step=args.dt,
                                 log_period=1.0 / args.log_rate)
     check_time_step(rig)

@@ -5,8 +5,9 @@ The suspension's loop-closed linkage is loaded from its SDFormat file
 on a discrete SAP plant, ball constraints included.  The rig edits the
 parsed XML in four places, and nothing else:
 
-- the ``ground`` link becomes the sprung mass (the corner mass of the rig
-  file) and its weld to the world a vertical prismatic joint
+- the ``ground`` link becomes the sprung mass (the suspension file's static
+  corner load ``load_cases.corner_mass`` less the linkage's own mass, so the
+  static tyre load is the corner load) and its weld to the world a vertical prismatic joint
   ``chassis_bounce`` (kept as a weld with ``chassis_fixed=True``);
 - the steering-rack slider is welded (steering held);
 - the spring's free length is set so that the design pose is the static
@@ -36,7 +37,7 @@ from scipy.linalg import null_space
 
 from drake_susp.core.errors import SimulationDivergedError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
-from drake_susp.dynamics.rig_data import RigSpec, load_rig
+from drake_susp.dynamics.rig_data import RigSpec, rig_spec_of
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
 from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
 from drake_susp.suspension.loader import load_suspension
@@ -47,7 +48,7 @@ from drake_susp.suspension.topology import GROUND, MakeTopology
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
            "QuarterCarRun", "RigRun", "AdvanceRig", "QuarterCarModes", "QuarterCarModalAnalysis",
            "DiscreteLinearizationFrequencies", "LinearizeQuarterCar", "fit_free_decay_hz",
-           "rig_energy", "mechanical_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
+           "rig_energy", "mechanical_energy", "linkage_mass", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
 _NS = f"{{{DRAKE_XMLNS}}}"
@@ -274,8 +275,10 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
                           chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0):
     """Build the quarter-car Diagram of suspension ``model``.
 
-    ``model``: shipped suspension name (with a shipped rig file) or a rig
-    YAML path; ``rig``: a RigSpec or rig file overriding the shipped one.
+    ``model``: shipped suspension name or hardpoint YAML path (its
+    ``load_cases.corner_mass`` and ``vehicle`` tyre are the rig data,
+    :func:`~drake_susp.dynamics.rig_data.load_rig`); ``rig``: a RigSpec
+    overriding them (e.g. Fallah's stiff wheel pad).
     ``road``: None exports vector input ports ``road_z`` and ``road_zdot``
     [m, m/s, from the design ground]; otherwise a RoadSpec or its text
     (:func:`~drake_susp.dynamics.road.parse_road_spec`), played at
@@ -284,21 +287,19 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     damper (0: off); ``chassis_fixed`` welds the sprung mass to the world
     (Fallah's rig); ``log_period`` [s] of the state and tyre loggers;
     ``sdf_path`` overrides the shipped SDFormat file; ``payload_kg`` is
-    added to the sprung mass after the preload is set (a static load
+    added to the sprung mass (derived from the corner load) after the
+    preload is set (a static load
     increment, for sag checks).  ``tyre_damping_scale`` multiplies the
     tyre's radial damping.  Returns a
     :class:`QuarterCarRig`."""
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
                          f"got {time_step}")
-    if isinstance(rig, RigSpec):
-        rig_spec = rig
-    else:
-        rig_spec = load_rig(rig if rig is not None else model)
-    spec = load_suspension(rig_spec.suspension)
+    spec = load_suspension(rig.suspension if rig is not None else model)
     if spec.template != "independent":
         raise UsageError(f"{spec.source_file}: field 'template': the quarter-car rig takes an "
                          f"independent suspension, not '{spec.template}'")
+    rig_spec = rig if rig is not None else rig_spec_of(spec, str(model))
     sdf_path = sdf_path or shipped_sdf_path(spec.name)
     balls, springs = read_sdf_constraints(sdf_path)
     spring = _preloaded_spring(springs, spec)
@@ -309,9 +310,16 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
 
     # Statics on the free rig: the preload and the tyre load at design.
     probe_builder = DiagramBuilder()
-    probe = _parse(probe_builder, _rig_sdf_text(sdf_path, rig_spec.corner_mass, False, {}, 1.0),
-                   time_step)
+    probe = _parse(probe_builder, _rig_sdf_text(sdf_path, 1.0, False, {}, 1.0), time_step)
     ctx = probe.CreateDefaultContext()
+    # The corner load is the whole rig's weight: the sprung mass is what the
+    # linkage bodies leave of it.
+    sprung_mass = rig_spec.corner_mass - linkage_mass(probe)
+    if not sprung_mass > 0:
+        raise UsageError(f"{rig_spec.source_file}: field 'load_cases.corner_mass': "
+                         f"{rig_spec.corner_mass:g} kg does not exceed the linkage's own mass "
+                         f"{linkage_mass(probe):.3g} kg")
+    probe.GetBodyByName(GROUND).SetMass(ctx, sprung_mass)
     body = probe.GetBodyByName(spec.guided.name)
     X_WB = probe.EvalBodyPoseInWorld(ctx, body)
     tyre = _Tyre(spec.guided.name, p_BW, a_B, wheel.loaded_radius, rig_spec.tyre_stiffness,
@@ -319,14 +327,15 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     C_W = _contact_point(X_WB, tyre, wheel.loaded_radius)
     T, W = _DesignLoads(probe, ctx, balls, spring, spec.guided.name, C_W)
     if W <= 0:
-        raise UsageError(f"{rig_spec.source_file}: field 'corner_mass': the design pose needs a "
+        raise UsageError(f"{rig_spec.source_file}: field 'load_cases.corner_mass': the design "
+                         f"pose needs a "
                          f"tyre load of {W:.1f} N; the corner cannot stand on its tyre")
     L_design, _, _ = _line(probe, ctx, spring)
     free_length = L_design - T / spring.stiffness
     tyre.r0 = wheel.loaded_radius + W / tyre.k
     tyre.z0 = float(C_W[2])
 
-    text = _rig_sdf_text(sdf_path, rig_spec.corner_mass + payload_kg, chassis_fixed,
+    text = _rig_sdf_text(sdf_path, sprung_mass + payload_kg, chassis_fixed,
                          {spring.name: free_length}, damper_scale)
     builder = DiagramBuilder()
     plant = _parse(builder, text, time_step)
@@ -363,7 +372,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
         damping=d.damping * damper_scale) for d in springs]
     return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
                          rig_springs, spring.name, T, spring.free_length, W, tyre,
-                         rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
+                         sprung_mass + payload_kg, plant.GetDefaultPositions(), loggers,
                          road is None, road_spec, float(speed_mps), text, str(sdf_path))
 
 
@@ -442,7 +451,7 @@ def check_time_step(rig):
     wheel rate on the unsprung mass.  Raises UsageError naming the
     element."""
     dt = rig.time_step
-    m_u = _unsprung_mass(rig)
+    m_u = linkage_mass(rig.plant)
     s = rig.spring()
     ctx = rig.plant.CreateDefaultContext()
     limit = (2.0 / dt) ** 2
@@ -454,8 +463,9 @@ def check_time_step(rig):
     del ctx
 
 
-def _unsprung_mass(rig):
-    plant = rig.plant
+def linkage_mass(plant):
+    """Mass [kg] of every body of ``plant`` but the world and the chassis
+    (``ground``): the corner's linkage, carrier and wheel."""
     ground = plant.GetBodyByName(GROUND)
     total = 0.0
     for i in range(1, plant.num_bodies()):
@@ -556,8 +566,10 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, whe
     t, columns, states = _signals(rig, simulator)
     meta = run_metadata(rig.spec.name, data_file=rig.spec.source_file,
                         parameters={"duration_s": duration, "dz0_m": dz0,
-                                    "corner_mass_kg": rig.sprung_mass_kg,
-                                    "rig_file": rig.rig.source_file,
+                                    "corner_load_kg": rig.rig.corner_mass,
+                                    "sprung_mass_kg": rig.sprung_mass_kg,
+                                    "tyre_stiffness_N_per_m": rig.tyre.k,
+                                    "tyre_damping_Ns_per_m": rig.tyre.c,
                                     "chassis_fixed": rig.chassis_fixed,
                                     "speed_mps": rig.speed_mps,
                                     "spring_preload_N": -rig.spring_tension_N,

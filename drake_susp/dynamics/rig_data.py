@@ -1,40 +1,37 @@
-"""Quarter-car rig data: the corner (sprung) mass and the tyre of a
-suspension, in a YAML file beside the suspension's hardpoint file.
+"""Quarter-car rig data, read from the suspension file itself.
 
-A rig file names its suspension (a shipped model or a hardpoint YAML path,
-relative to the rig file) and gives, in the units it declares (SI only)::
+A corner's static load and its tyre are suspension data, used by the K&C
+analysis (ride rate), the load cases, the compliance rig and the dynamic
+rig alike, so they are given once, in the suspension's hardpoint file:
 
-    suspension: five_link
-    units: {length: m, mass: kg, stiffness: N/m, damping: N*s/m}
-    corner_mass: 400.0          # sprung mass carried by this corner [kg]
-    tyre: {radial_stiffness: 250000.0, radial_damping: 100.0}
+- ``load_cases.corner_mass`` [kg]: the **total static corner load** at the
+  contact patch (sprung share plus the corner's own linkage, wheel and
+  carrier);
+- ``vehicle.tyre_vertical_stiffness`` [N/(length unit)] and
+  ``vehicle.tyre_vertical_damping`` [N*s/(length unit)]: the tyre's radial
+  rate and damping.
 
-The tyre's unloaded radius is not a datum: it is the suspension file's
-loaded radius plus the static deflection under the corner load, so the
-design pose is the loaded pose.  Shipped rig files live in
-``drake_susp/data/rigs/<suspension>.yaml``.
+The quarter-car rig derives its sprung mass as the corner load minus the
+mass of the model's linkage bodies (everything but the chassis), so the
+static tyre load of the rig is exactly ``corner_mass * g``.  There are no
+separate rig files; a programmatic override (Fallah's stiff wheel pad, a
+payload step) replaces fields of the :class:`RigSpec`.
 """
 
 from dataclasses import dataclass
-from importlib import resources
-from pathlib import Path
-
-import yaml
 
 from drake_susp.core.errors import SuspensionDataError
+from drake_susp.suspension.loader import load_suspension, resolve_model_path
 
-__all__ = ["RigSpec", "load_rig", "shipped_rigs"]
-
-_KEYS = {"suspension", "units", "corner_mass", "tyre"}
-_TYRE_KEYS = {"radial_stiffness", "radial_damping"}
-_UNITS = {"length": "m", "mass": "kg", "stiffness": "N/m", "damping": "N*s/m"}
+__all__ = ["RigSpec", "load_rig", "rig_spec_of"]
 
 
 @dataclass(frozen=True)
 class RigSpec:
-    """A loaded rig file: ``suspension`` (shipped name or resolved path),
-    ``corner_mass`` [kg], ``tyre_stiffness`` [N/m], ``tyre_damping``
-    [N*s/m], ``source_file``."""
+    """Rig data of a suspension: ``suspension`` (shipped name or path),
+    ``corner_mass`` [kg] the total static corner load at the contact patch,
+    ``tyre_stiffness`` [N/m], ``tyre_damping`` [N*s/m], ``source_file``
+    (the suspension file the values come from)."""
     suspension: str
     corner_mass: float
     tyre_stiffness: float
@@ -42,63 +39,38 @@ class RigSpec:
     source_file: str
 
 
-def _rig_dir():
-    return resources.files("drake_susp") / "data" / "rigs"
-
-
-def shipped_rigs():
-    """Names of the suspensions with a shipped rig file."""
-    return sorted(p.name[:-5] for p in _rig_dir().iterdir() if p.name.endswith(".yaml"))
+def rig_spec_of(spec, suspension=None):
+    """The :class:`RigSpec` of a loaded SuspensionSpec ``spec``: its
+    ``load_cases.corner_mass`` and ``vehicle`` tyre.  Raises
+    SuspensionDataError naming the file and the missing field."""
+    src = spec.source_file
+    lc = spec.extra.get("load_cases")
+    if not lc or "corner_mass_kg" not in lc:
+        raise SuspensionDataError(src, "load_cases.corner_mass", "missing: the quarter-car rig "
+                                  "needs the static corner load [kg] at the contact patch")
+    vehicle = spec.extra.get("vehicle")
+    for key in ("tyre_vertical_stiffness", "tyre_vertical_damping"):
+        if vehicle is None or getattr(vehicle, key) is None:
+            raise SuspensionDataError(src, f"vehicle.{key}", "missing: the quarter-car rig "
+                                      "needs the tyre's radial stiffness and damping")
+    return RigSpec(suspension or spec.name, float(lc["corner_mass_kg"]),
+                   float(vehicle.tyre_vertical_stiffness), float(vehicle.tyre_vertical_damping),
+                   str(src))
 
 
 def load_rig(model):
-    """Load a rig file (path) or the shipped rig of suspension ``model``."""
-    path = Path(str(model))
-    if path.suffix not in (".yaml", ".yml"):
-        candidate = _rig_dir() / f"{model}.yaml"
-        if not candidate.is_file():
-            raise SuspensionDataError(model, "rig", "no shipped quarter-car rig file; "
-                                      f"shipped: {', '.join(shipped_rigs())}; or pass a rig "
-                                      "YAML (suspension, units, corner_mass, tyre)")
-        path = Path(str(candidate))
+    """Rig data of ``model`` (a shipped suspension name or a hardpoint YAML
+    path), from its suspension file."""
+    import yaml
+
+    path = resolve_model_path(model)
     try:
         raw = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise SuspensionDataError(path, "file", exc.strerror) from None
-    except yaml.YAMLError as exc:
-        raise SuspensionDataError(path, "document", f"malformed YAML: {exc}") from None
-    if not isinstance(raw, dict):
-        raise SuspensionDataError(path, "document", "expected a mapping at top level")
-    for key in raw:
-        if key not in _KEYS:
-            raise SuspensionDataError(path, key, f"unknown key; expected one of {sorted(_KEYS)}")
-    for key in _KEYS:
-        if key not in raw:
-            raise SuspensionDataError(path, key, "missing")
-    units = raw["units"]
-    if not isinstance(units, dict) or dict(units) != _UNITS:
-        raise SuspensionDataError(path, "units", f"rig files are SI: expected {_UNITS}")
-    tyre = raw["tyre"]
-    if not isinstance(tyre, dict) or set(tyre) != _TYRE_KEYS:
-        raise SuspensionDataError(path, "tyre", f"expected the keys {sorted(_TYRE_KEYS)}")
-
-    def positive(value, field, allow_zero=False):
-        try:
-            x = float(value)
-        except (TypeError, ValueError):
-            raise SuspensionDataError(path, field, f"expected a number, got {value!r}") from None
-        if not (x >= 0 if allow_zero else x > 0) or x != x or x == float("inf"):
-            raise SuspensionDataError(path, field, f"must be {'>= 0' if allow_zero else '> 0'}"
-                                      f" and finite, got {value!r}")
-        return x
-
-    suspension = raw["suspension"]
-    if not isinstance(suspension, str) or not suspension:
-        raise SuspensionDataError(path, "suspension", "expected a model name or a file")
-    local = path.parent / suspension
-    if Path(suspension).suffix in (".yaml", ".yml"):
-        suspension = str(local if not Path(suspension).is_absolute() else Path(suspension))
-    return RigSpec(suspension, positive(raw["corner_mass"], "corner_mass"),
-                   positive(tyre["radial_stiffness"], "tyre.radial_stiffness"),
-                   positive(tyre["radial_damping"], "tyre.radial_damping", allow_zero=True),
-                   str(path))
+    except (OSError, yaml.YAMLError):
+        raw = None      # the suspension loader reports it
+    if isinstance(raw, dict) and "suspension" in raw and "hardpoints" not in raw:
+        raise SuspensionDataError(path, "suspension", "separate rig files are no longer read: "
+                                  "give the corner load as load_cases.corner_mass and the tyre "
+                                  "as vehicle.tyre_vertical_stiffness/_damping in the "
+                                  "suspension file, and pass that file")
+    return rig_spec_of(load_suspension(model), suspension=str(model))

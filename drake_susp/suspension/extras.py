@@ -20,7 +20,7 @@ __all__ = ["VehicleData", "BushingSpec", "ALIGNMENT_KEYS", "VEHICLE_KEYS", "BUSH
 #: toe-in positive).
 ALIGNMENT_KEYS = ("static_camber_deg", "static_toe_deg")
 VEHICLE_KEYS = {"axle", "wheelbase", "cg_height", "brake_front_share", "drive_front_share",
-                "brakes", "drive", "tyre_vertical_stiffness"}
+                "brakes", "drive", "tyre_vertical_stiffness", "tyre_vertical_damping"}
 BUSHING_KEYS = {"name", "link", "point", "frame", "translational_stiffness",
                 "rotational_stiffness"}
 _REACTION = ("outboard", "inboard")
@@ -36,7 +36,8 @@ class VehicleData:
     reacted by the carrier: hub brakes, hub motors, a solid axle) or
     'inboard' (torque reacted by the chassis: inboard brakes, a
     chassis-mounted differential with half shafts); ``tyre_vertical_stiffness``
-    [N/m] or None."""
+    [N/m] (the K&C ride rate and the dynamic rigs) and
+    ``tyre_vertical_damping`` [N*s/m] (the dynamic rigs), or None."""
     axle: str
     wheelbase: float
     cg_height: float
@@ -45,6 +46,7 @@ class VehicleData:
     brakes: str = "outboard"
     drive: str = "inboard"
     tyre_vertical_stiffness: float = None
+    tyre_vertical_damping: float = None
 
     def share(self, case):
         """This axle's share of the 'braking' or 'drive' force."""
@@ -97,7 +99,8 @@ def parse_alignment(p, w, where, sigma):
 
 def parse_vehicle(p, raw):
     """The optional ``vehicle`` block -> :class:`VehicleData` or None.
-    Lengths in the file's unit, stiffness in N/(length unit)."""
+    Lengths in the file's unit, stiffness in N/(length unit), damping in
+    N*s/(length unit)."""
     v = raw.get("vehicle")
     if v is None:
         return None
@@ -125,8 +128,12 @@ def parse_vehicle(p, raw):
     k_t = v.get("tyre_vertical_stiffness")
     if k_t is not None:
         k_t = p.number(k_t, "vehicle.tyre_vertical_stiffness", positive=True) / p.scale
+    c_t = v.get("tyre_vertical_damping")
+    if c_t is not None:
+        c_t = p.number(c_t, "vehicle.tyre_vertical_damping", nonnegative=True) / p.scale
     return VehicleData(axle, L * p.scale, h * p.scale, shares["brake_front_share"],
-                       shares["drive_front_share"], reaction["brakes"], reaction["drive"], k_t)
+                       shares["drive_front_share"], reaction["brakes"], reaction["drive"], k_t,
+                       c_t)
 
 
 def link_frame(link, points):

@@ -42,14 +42,19 @@ def test_design_pose_is_static_equilibrium(name):
 
 @pytest.mark.parametrize("name", RIGS)
 def test_sag_under_load_matches_wheel_rate(name):
-    """Sag of the sprung mass under a 5 % load step = dW (1/K_w + 1/k_t),
-    K_w from the kinematic motion ratio with its geometric term."""
+    """Sag of the sprung mass per load step dW = dW (1/K_w + 1/k_t), K_w from
+    the kinematic motion ratio with its geometric term.  Central difference
+    of +-5 % load steps: K_w is the derivative at design, and the wheel
+    rate's variation over a one-sided 11 mm sag (the MacPherson's) is 1 %."""
     base = MakeQuarterCarDiagram(name)
     payload = 0.05 * base.sprung_mass_kg
-    rig = MakeQuarterCarDiagram(name, payload_kg=payload, damper_scale=2.0)
     modes = QuarterCarModalAnalysis(base)
-    c = RunQuarterCar(rig, 4.0).columns
-    sag = -np.mean(c["body_z_m"][-200:])
+    sags = []
+    for dm in (payload, -payload):
+        rig = MakeQuarterCarDiagram(name, payload_kg=dm, damper_scale=2.0)
+        c = RunQuarterCar(rig, 4.0).columns
+        sags.append(-np.mean(c["body_z_m"][-200:]))
+    sag = 0.5 * (sags[0] - sags[1])
     expected = payload * G * (1 / modes.wheel_rate_N_per_m + 1 / rig.tyre.k)
     assert sag == pytest.approx(expected, rel=0.01)
     # The geometric term matters at this tolerance for the five-link.
@@ -136,29 +141,50 @@ def test_dt_too_large_names_the_element():
         RunQuarterCar(rig, 0.1)
 
 
-def test_rig_file_errors(tmp_path):
-    bad = tmp_path / "rig.yaml"
-    bad.write_text("suspension: five_link\nunits: {length: m, mass: kg, stiffness: N/m, "
-                   "damping: N*s/m}\ncorner_mass: -3\ntyre: {radial_stiffness: 1.0e5, "
-                   "radial_damping: 0}\n")
-    with pytest.raises(UsageError.__mro__[1].__mro__[0]) as info:   # DrakeSuspError
+@pytest.mark.parametrize("name", RIGS + ("five_link_lamat_variant",))
+def test_rig_data_are_the_suspension_files(name):
+    """One corner load and one tyre per suspension: the rig's static tyre
+    load is the load cases' corner load, its tyre the K&C ride-rate tyre."""
+    from drake_susp.dynamics.quarter_car import linkage_mass
+    from drake_susp.suspension.loader import load_suspension
+    spec = load_suspension(name)
+    rig = MakeQuarterCarDiagram(name)
+    m_c = spec.extra["load_cases"]["corner_mass_kg"]
+    assert rig.wheel_load_N == pytest.approx(m_c * G, rel=1e-9)
+    assert rig.sprung_mass_kg + linkage_mass(rig.plant) == pytest.approx(m_c, rel=1e-12)
+    assert rig.tyre.k == spec.extra["vehicle"].tyre_vertical_stiffness
+    assert rig.tyre.c == spec.extra["vehicle"].tyre_vertical_damping
+
+
+def test_rig_data_errors(tmp_path):
+    import yaml
+    from drake_susp.core.errors import SuspensionDataError
+    from drake_susp.suspension.loader import resolve_model_path
+    raw = yaml.safe_load(resolve_model_path("macpherson_405").read_text())
+    del raw["vehicle"]["tyre_vertical_damping"]
+    bad = tmp_path / "no_damping.yaml"
+    bad.write_text(yaml.safe_dump(raw))
+    with pytest.raises(SuspensionDataError, match="vehicle.tyre_vertical_damping") as info:
         load_rig(bad)
-    assert "corner_mass" in str(info.value) and str(bad) in str(info.value)
-    with pytest.raises(ValueError, match="no shipped quarter-car rig"):
-        load_rig("axle_2s1c")
+    assert str(bad) in str(info.value)
+    del raw["load_cases"]
+    bad.write_text(yaml.safe_dump(raw))
+    with pytest.raises(SuspensionDataError, match="load_cases.corner_mass"):
+        load_rig(bad)
+    old = tmp_path / "rig.yaml"
+    old.write_text("suspension: five_link\ncorner_mass: 300\n")
+    with pytest.raises(SuspensionDataError, match="rig files are no longer read"):
+        load_rig(old)
+    with pytest.raises(UsageError, match="independent suspension"):
+        MakeQuarterCarDiagram("axle_2s1c")
 
 
-def test_user_rig_file_loads_user_suspension(tmp_path):
-    """A user's rig file pointing at a copied hardpoint file builds the same
-    rig as the shipped one."""
+def test_user_suspension_file_builds_the_shipped_rig(tmp_path):
+    """A user's copy of a hardpoint file builds the same rig as the shipped one."""
     import shutil
     from drake_susp.suspension.loader import resolve_model_path
     shutil.copy(resolve_model_path("macpherson_405"), tmp_path / "my_strut.yaml")
-    (tmp_path / "my_rig.yaml").write_text(
-        "suspension: my_strut.yaml\nunits: {length: m, mass: kg, stiffness: N/m, "
-        "damping: N*s/m}\ncorner_mass: 300.0\ntyre: {radial_stiffness: 200000.0, "
-        "radial_damping: 100.0}\n")
-    user = MakeQuarterCarDiagram(str(tmp_path / "my_rig.yaml"),
+    user = MakeQuarterCarDiagram(str(tmp_path / "my_strut.yaml"),
                                  sdf_path=shipped_sdf_path("macpherson_405"))
     shipped = MakeQuarterCarDiagram("macpherson_405")
     assert user.spring_tension_N == pytest.approx(shipped.spring_tension_N, rel=1e-12)

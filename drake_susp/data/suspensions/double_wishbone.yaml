@@ -95,6 +95,8 @@ load_cases:
   # on the rear axle, 545 kg per corner; plus the upright and spindle (34.2 kg),
   # the wheel (18 kg) and a share of the arms: about 600 kg.  Chrono's own
   # spring preload (free length 0.339 m) carries 5959 N = 608 kg at design.
+  # The one static corner load: load cases, compliance and the quarter-car
+  # rig (sprung mass = 600 kg less the linkage's 64.4 kg) use it.
   corner_mass: 600.0          # kg at the contact patch for 1 g
   lateral_g: 0.8
   longitudinal_g: 0.8
@@ -104,7 +106,8 @@ load_cases:
 # 0.759 m = chassis COM z 0.213 m + suspension location 0.21 m + wheel
 # centre 0.026 m + tyre radius 0.3099 m.  Brake balance 0.65 front, brakes at
 # the wheel (outboard), rear drive through half shafts (inboard): our choices.
-# Tyre: Chrono's generic Fiala vertical stiffness 310000 N/m.
+# Tyre: Chrono's generic Fiala vertical stiffness 310000 N/m, the one tyre of
+# this corner (K&C ride rate and the quarter-car rig).
 vehicle:
   axle: rear
   wheelbase: 2.5
@@ -113,7 +116,8 @@ vehicle:
   drive_front_share: 0.0
   brakes: outboard
   drive: inboard
-  tyre_vertical_stiffness: 310000.0
+  tyre_vertical_stiffness: 310000.0   # N/m: K&C ride rate and the quarter-car rig
+  tyre_vertical_damping: 100.0        # N*s/m: the quarter-car rig (chosen: light)
 # Bushings (our choice, typical of a passenger-car SLA; Chrono's file has
 # none): the four control-arm chassis bushings, in the arm frame (x along the
 # hinge = the bushing axis, z toward the ball joint): axial 1.5 kN/mm, radial

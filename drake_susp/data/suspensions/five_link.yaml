@@ -103,7 +103,11 @@ force_elements:
 steering:
   rack_direction: [0.0, 1.0, 0.0]
 load_cases:
-  # Chosen: a rear corner of a 1.4 t saloon (Chrono's generic vehicle class).
+  # Chosen: a rear corner of a 1.4 t saloon (Lamat gives no masses).  The one
+  # static corner load of this corner: the load cases, the compliance rig and
+  # the quarter-car rig (sprung mass = 350 kg less the linkage's 28.2 kg) use
+  # it.  Chrono's spring free length (0.339 m) would carry 531 kg at design;
+  # the rigs preload the spring (free length 316.7 mm) for this load instead.
   corner_mass: 350.0          # kg at the contact patch for 1 g
   lateral_g: 0.8
   longitudinal_g: 0.8
@@ -113,7 +117,8 @@ load_cases:
 # (chassis COM z 0.213 m + suspension location 0.21 m + tyre radius
 # 0.3099 m + wheel centre 0.026 m of the double wishbone corner); brake
 # balance 0.65 front, outboard brakes, rear drive through half shafts
-# (inboard): our choices.  Tyre: Chrono's generic Fiala, 310000 N/m.
+# (inboard): our choices.  Tyre: Chrono's generic Fiala, 310000 N/m, the one
+# tyre of this corner (K&C ride rate and the quarter-car rig).
 vehicle:
   axle: rear
   wheelbase: 2.5
@@ -122,7 +127,8 @@ vehicle:
   drive_front_share: 0.0
   brakes: outboard
   drive: inboard
-  tyre_vertical_stiffness: 310000.0
+  tyre_vertical_stiffness: 310000.0   # N/m: K&C ride rate and the quarter-car rig
+  tyre_vertical_damping: 100.0        # N*s/m: the quarter-car rig (chosen: light, zeta ~1 % on the wheel hop)
 # Bushings (Chrono's file has none; our choice, typical of a rear
 # multi-link): rubber bushings at the chassis ends of four rods, in the rod
 # frame (z along the rod, chassis to upright): along the rod 8 kN/mm for the

@@ -84,6 +84,8 @@ steering:
 load_cases:
   # Static wheel load of a Peugeot 405 front corner (about 1.1 t kerb, 62 %
   # on the front axle, plus two occupants): chosen, the paper gives none.
+  # The one static corner load: load cases, compliance and the quarter-car
+  # rigs (sprung mass = 370 kg less the linkage's 39.5 kg; Fallah's rig) use it.
   corner_mass: 370.0          # kg at the contact patch for 1 g
   lateral_g: 0.8
   longitudinal_g: 0.8
@@ -91,7 +93,8 @@ load_cases:
 # Vehicle data (not in the paper; our choices for a Peugeot 405, front-wheel
 # drive): wheelbase 2669 mm (manufacturer's figure), CG height 550 mm,
 # brake balance 0.70 front, outboard disc brakes, drive through half shafts
-# (inboard), tyre vertical stiffness 200 N/mm (195/65 R15 class).
+# (inboard), tyre vertical stiffness 200 N/mm (195/65 R15 class), the one tyre
+# of this corner (K&C ride rate and the quarter-car rigs).
 vehicle:
   axle: front
   wheelbase: 2669.0
@@ -100,7 +103,8 @@ vehicle:
   drive_front_share: 1.0
   brakes: outboard
   drive: inboard
-  tyre_vertical_stiffness: 200.0
+  tyre_vertical_stiffness: 200.0      # N/mm: K&C ride rate and the quarter-car rig
+  tyre_vertical_damping: 0.1          # N*s/mm = 100 N*s/m: the quarter-car rig (chosen: light)
 # Bushings (not in the paper; our choice, typical of a small front-drive
 # car): the lower-arm chassis bushings in the arm frame (x along the hinge
 # E-D = the bushing axis, z toward the ball joint A1).  Front bushing E
