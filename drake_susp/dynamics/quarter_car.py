@@ -39,7 +39,8 @@ from drake_susp.core.errors import SimulationDivergedError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
 from drake_susp.dynamics.rig_data import RigSpec, rig_spec_of
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
-from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
+from drake_susp.dynamics.tyre import (FloatingTyreForceSystem, TyreForceSystem, TyreParams,
+                                      TyreWheel, thin_disc_contact)
 from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
@@ -177,29 +178,48 @@ def _contact_point(X_WB, tyre, radius):
     return W + radius * thin_disc_contact(W, a, 0.0, radius).down_W
 
 
-def AddTyre(builder, plant, tyre):
-    """Add the shared thin-disc tyre (:class:`TyreForceSystem`) of ``tyre``
-    on ``plant`` and connect it.  Returns (tyre system, road_z input port,
-    road_zdot input port); road_z is measured from the design ground
-    height ``tyre.z0`` (a constant added here)."""
-    from pydrake.systems.primitives import Adder, ConstantVectorSource
+def AddTyre(builder, plant, tyre, floating=None):
+    """Add the shared thin-disc tyre of ``tyre`` on ``plant`` and connect
+    it.  On a floating carrier (``floating`` None: when the body is one) the
+    tyre is :class:`FloatingTyreForceSystem` (one Python evaluation per
+    step, generalized forces from the state vector), else
+    :class:`TyreForceSystem` (spatial force from the body poses); both
+    evaluate the same thin-disc functions.  Returns (radial force output
+    port [N], road_z input port, road_zdot input port); road_z is measured
+    from the design ground height ``tyre.z0`` (a constant added here)."""
+    from pydrake.systems.primitives import Adder, ConstantVectorSource, Demultiplexer
 
     body = plant.GetBodyByName(tyre.body)
     wheel = TyreWheel(int(body.index()), tuple(tyre.p_BW), tuple(tyre.a_B),
                       TyreParams(tyre.k, tyre.c, tyre.r0), name=tyre.body)
-    sys = builder.AddSystem(TyreForceSystem(wheel))
+    if floating is None:
+        floating = body.is_floating_base_body() and body.has_quaternion_dofs()
+    if floating:
+        n_v = plant.num_velocities()
+        sys = builder.AddSystem(FloatingTyreForceSystem(
+            wheel, body.floating_positions_start(), body.floating_velocities_start_in_v(),
+            plant.num_positions(), n_v))
+        builder.Connect(plant.get_state_output_port(), sys.GetInputPort("state"))
+        split = builder.AddSystem(Demultiplexer([n_v, 1, 1]))
+        split.set_name("tyre_split")
+        builder.Connect(sys.GetOutputPort("forces"), split.get_input_port())
+        builder.Connect(split.get_output_port(0), plant.get_applied_generalized_force_input_port())
+        force_port = split.get_output_port(1)
+    else:
+        sys = builder.AddSystem(TyreForceSystem(wheel))
+        builder.Connect(plant.get_body_poses_output_port(), sys.GetInputPort("body_poses"))
+        builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                        sys.GetInputPort("body_spatial_velocities"))
+        builder.Connect(sys.GetOutputPort("spatial_forces"),
+                        plant.get_applied_spatial_force_input_port())
+        force_port = sys.GetOutputPort("contact_force_N")
     sys.set_name("tyre")
-    builder.Connect(plant.get_body_poses_output_port(), sys.GetInputPort("body_poses"))
-    builder.Connect(plant.get_body_spatial_velocities_output_port(),
-                    sys.GetInputPort("body_spatial_velocities"))
-    builder.Connect(sys.GetOutputPort("spatial_forces"),
-                    plant.get_applied_spatial_force_input_port())
     ground = builder.AddSystem(ConstantVectorSource([tyre.z0]))
     ground.set_name("design_ground_height")
     add = builder.AddSystem(Adder(2, 1))
     builder.Connect(ground.get_output_port(), add.get_input_port(1))
     builder.Connect(add.get_output_port(), sys.GetInputPort("road_z"))
-    return sys, add.get_input_port(0), sys.GetInputPort("road_zdot")
+    return force_port, add.get_input_port(0), sys.GetInputPort("road_zdot")
 
 
 def _DesignLoads(plant, context, balls, spring, tyre_body, C_W):
@@ -272,7 +292,8 @@ def _preloaded_spring(springs, spec):
 
 def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s=None,
                           time_step=1e-3, damper_scale=1.0, tyre_damping_scale=1.0,
-                          chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0):
+                          chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0,
+                          floating_tyre=None):
     """Build the quarter-car Diagram of suspension ``model``.
 
     ``model``: shipped suspension name or hardpoint YAML path (its
@@ -290,7 +311,9 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     added to the sprung mass (derived from the corner load) after the
     preload is set (a static load
     increment, for sag checks).  ``tyre_damping_scale`` multiplies the
-    tyre's radial damping.  Returns a
+    tyre's radial damping.  ``floating_tyre`` (None: automatic) selects the
+    tyre system (:func:`AddTyre`; False: the spatial-force one, for
+    comparison).  Returns a
     :class:`QuarterCarRig`."""
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
@@ -340,7 +363,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     builder = DiagramBuilder()
     plant = _parse(builder, text, time_step)
     plant.set_name("plant")
-    tyre_sys, z_in, zdot_in = AddTyre(builder, plant, tyre)
+    tyre_force, z_in, zdot_in = AddTyre(builder, plant, tyre, floating_tyre)
     if road is None:
         builder.ExportInput(z_in, "road_z")
         builder.ExportInput(zdot_in, "road_zdot")
@@ -361,7 +384,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
         builder.Connect(z_port, sink.get_input_port())
         loggers["road_z"] = sink
     for name, port in (("state", plant.get_state_output_port()),
-                       ("tyre_force", tyre_sys.GetOutputPort("contact_force_N"))):
+                       ("tyre_force", tyre_force)):
         sink = builder.AddSystem(VectorLogSink(port.size(), log_period))
         sink.set_name(f"log_{name}")
         builder.Connect(port, sink.get_input_port())

@@ -28,6 +28,7 @@ code in simulation and in their exact linearisation.
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.autodiffutils import AutoDiffXd
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform_
 from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
@@ -47,6 +48,8 @@ __all__ = [
     "tyre_wrench",
     "TyreForceSystem",
     "TyreForceSystem_",
+    "FloatingTyreForceSystem",
+    "FloatingTyreForceSystem_",
 ]
 
 _Z = np.array([0.0, 0.0, 1.0])
@@ -166,18 +169,38 @@ def tyre_wrench(wheel, X_WB, V_WB, road_z, road_zdot):
     spatial velocity V_WB (world frame): the force is F·z applied to the
     body at its point coincident with the contact point C."""
     R = X_WB.rotation().matrix()
-    p_WBo = X_WB.translation()
+    p_BoC_W, force, contact = _tyre_force_at(wheel, R, X_WB.translation(), V_WB.rotational(),
+                                             V_WB.translational(), road_z, road_zdot)
+    return R.T @ p_BoC_W, force, contact
+
+
+def _tyre_force_at(wheel, R_WB, p_WBo, w_WB, v_WBo, road_z, road_zdot):
+    """(p_BoC_W [m], F [N], in_contact) of ``wheel`` on a body at rotation
+    R_WB, origin p_WBo, angular velocity w_WB and origin velocity v_WBo
+    (all world; arrays of float or AutoDiffXd)."""
     p_BWo_B, a_B = _wheel_geometry(wheel)
-    p_WWo = p_WBo + R @ p_BWo_B
-    a_W = R @ a_B
+    p_WWo = p_WBo + R_WB @ p_BWo_B
+    a_W = R_WB @ a_B
     contact = thin_disc_contact(p_WWo, a_W, road_z, wheel.params.unloaded_radius_m)
     p_BoC_W = contact.p_WC - p_WBo
-    w, v = V_WB.rotational(), V_WB.translational()
+    w, v = w_WB, v_WBo
     v_Cz = v[2] + w[0] * p_BoC_W[1] - w[1] * p_BoC_W[0]
     delta = contact.deflection_m
     rate = (road_zdot - v_Cz) / (-contact.down_W[2])
     force = tyre_radial_force(delta, rate, wheel.params, wheel.unilateral)
-    return R.T @ p_BoC_W, force, _value(delta) >= 0.0
+    return p_BoC_W, force, _value(delta) >= 0.0
+
+
+def _rotation_from_quaternion(q):
+    """Rotation matrix (3x3 array) of the quaternion q = (w, x, y, z),
+    normalised here (as Drake's floating joint does)."""
+    n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    s = 2.0 / n2
+    return np.array([
+        [1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)],
+        [s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x)],
+        [s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)]])
 
 
 @TemplateSystem.define("TyreForceSystem_")
@@ -275,3 +298,65 @@ def TyreForceSystem_(T):
 
 #: The double-valued system (TyreForceSystem_[AutoDiffXd] for autodiff).
 TyreForceSystem = TyreForceSystem_[None]
+
+
+@TemplateSystem.define("FloatingTyreForceSystem_", T_list=(float, AutoDiffXd))
+def FloatingTyreForceSystem_(T):
+
+    class Impl(LeafSystem_[T]):
+        """The thin-disc tyre (same model as :class:`TyreForceSystem`) of one
+        wheel on a **floating** body (quaternion floating joint to the
+        world), computed from the plant's state vector and returned as
+        generalized forces: one Python evaluation per step, no abstract
+        ports (no per-step conversion of the plant's body-pose vectors).
+
+        Input ports:
+            "state": the plant's state output [q; v];
+            "road_z": road height under the wheel [m] (1);
+            "road_zdot": its rate [m/s] (1).
+        Output port:
+            "forces": [generalized forces of the tyre (n_v), radial force
+                F >= 0 [N], in-contact flag (1/0)] (n_v + 2); split it with
+                a Demultiplexer (n_v, 1, 1) for the plant's
+                applied_generalized_force input and the logs.
+
+        Args:
+            wheel: a TyreWheel on the floating body.
+            q_start, v_start: start of the body's 7 positions (qw, qx, qy,
+                qz, x, y, z) and 6 velocities (w_WB, v_WBo; world) in the
+                plant's q and v; n_q, n_v: the plant's sizes.
+        """
+
+        def _construct(self, wheel, q_start, v_start, n_q, n_v, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._args = (wheel, q_start, v_start, n_q, n_v)
+            self._state = self.DeclareVectorInputPort("state", BasicVector_[T](n_q + n_v))
+            self._z = self.DeclareVectorInputPort("road_z", BasicVector_[T](1))
+            self._zdot = self.DeclareVectorInputPort("road_zdot", BasicVector_[T](1))
+            self.DeclareVectorOutputPort("forces", BasicVector_[T](n_v + 2), self.CalcForces)
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, *other._args, converter=converter)
+
+        def CalcForces(self, context, output):
+            wheel, iq, iv, n_q, n_v = self._args
+            x = self._state.Eval(context)
+            q = x[iq:iq + 7]
+            v = x[n_q + iv:n_q + iv + 6]
+            p_BoC_W, F, contact = _tyre_force_at(
+                wheel, _rotation_from_quaternion(q), q[4:7], v[0:3], v[3:6],
+                self._z.Eval(context)[0], self._zdot.Eval(context)[0])
+            out = np.full(n_v + 2, T(0.0), dtype=x.dtype)
+            # Wrench F z at C: moment p_BoC x (F z) about Bo, force F z.
+            out[iv] = p_BoC_W[1] * F
+            out[iv + 1] = -p_BoC_W[0] * F
+            out[iv + 5] = F
+            out[n_v] = F
+            out[n_v + 1] = T(1.0) if contact else T(0.0)
+            output.SetFromVector(out)
+
+    return Impl
+
+
+#: The double-valued floating-body tyre (FloatingTyreForceSystem_[AutoDiffXd] for autodiff).
+FloatingTyreForceSystem = FloatingTyreForceSystem_[None]

@@ -207,3 +207,20 @@ def test_sine_road_is_played_under_the_wheel():
     expected = np.where(x >= 0, 0.04 * np.sin(2 * np.pi * x / 5.0), 0.0)
     np.testing.assert_allclose(z, expected, atol=1e-9)
     assert run.log.metadata["road"]["kind"] == "sine"
+
+
+def test_floating_tyre_equals_spatial_force_tyre():
+    """The state-vector tyre (generalized forces on the floating carrier)
+    and the body-pose tyre (spatial force at C) are one model: a 40 mm drop
+    (lift-off and landing) gives the same log to rounding."""
+    fast = MakeQuarterCarDiagram("five_link")
+    slow = MakeQuarterCarDiagram("five_link", floating_tyre=False)
+    assert type(fast.diagram.GetSubsystemByName("tyre")).__name__ != \
+        type(slow.diagram.GetSubsystemByName("tyre")).__name__
+    a = RunQuarterCar(fast, 0.5, dz0=0.04).columns
+    b = RunQuarterCar(slow, 0.5, dz0=0.04).columns
+    assert a["in_contact_1"].min() == 0.0 and a["in_contact_1"].max() == 1.0
+    np.testing.assert_array_equal(a["in_contact_1"], b["in_contact_1"])
+    for key in ("body_z_m", "wheel_z_m"):
+        np.testing.assert_allclose(a[key], b[key], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a["tyre_force_N"], b["tyre_force_N"], rtol=0, atol=1e-6)

@@ -85,3 +85,14 @@ def test_contact_point_geometry():
     assert np.allclose(c.p_WC, [0.0, 0.3 * np.tan(g), 0.0])
     assert c.loaded_radius_m == pytest.approx(0.3 / np.cos(g))
     assert c.deflection_m == pytest.approx(R - 0.3 / np.cos(g))
+
+
+def test_floating_tyre_rotation_is_drakes_quaternion_rotation():
+    """The floating-body tyre's rotation from the state's quaternion is
+    Drake's (normalised) for a non-unit quaternion."""
+    from pydrake.common.eigen_geometry import Quaternion
+    from pydrake.math import RotationMatrix
+    from drake_susp.vehicle.tyre import _rotation_from_quaternion
+    q = np.array([0.9, -0.2, 0.35, 0.1]) * 1.3
+    R = RotationMatrix(Quaternion(q / np.linalg.norm(q))).matrix()
+    np.testing.assert_allclose(_rotation_from_quaternion(q), R, rtol=0, atol=1e-15)
