@@ -16,7 +16,8 @@ constraints on a discrete SAP plant, shared thin-disc tyre, road from a
 TrajectorySource, 1 kHz loggers) at dt = 1 ms on the issue's sine road
 (40 mm, 5 m, 10 m/s), 5 s; real-time factor = simulated / wall time of
 Simulator.AdvanceTo, best of 3, with the same plant with a C++ spring for
-the tyre, dropped 5 mm, as the in-process baseline. Target >= 5x (stretch
+the tyre, dropped 5 mm, as the in-process baseline, and the same rig with
+the body-pose (spatial-force) tyre as "before". Target >= 5x (stretch
 20x). Rear-axle part: Alexandru's model on the 80 mm bump at 20 km/h,
 dt = 1 ms; target >= 2x.
 
@@ -168,8 +169,12 @@ def quarter_car_part(repeats=3, duration=5.0):
 
     rig = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
                                 speed_mps=10.0, duration_s=duration, time_step=1e-3)
+    before = MakeQuarterCarDiagram("five_link", road="sine:amplitude_mm=40:wavelength_m=5",
+                                   speed_mps=10.0, duration_s=duration, time_step=1e-3,
+                                   floating_tyre=False)
     rtf = _best_rtf(rig.diagram, duration, repeats)
     base = _best_rtf(_cpp_spring_baseline(rig), duration, repeats)
+    old = _best_rtf(before.diagram, duration, repeats)
     ok = rtf >= QUARTER_CAR_TARGET
     print(f"quarter car five_link (dt 1 ms, {rig.plant.num_constraints()} ball constraints "
           f"({3 * rig.plant.num_constraints()} rows), "
@@ -181,6 +186,8 @@ def quarter_car_part(repeats=3, duration=5.0):
     print(f"  baseline, the same plant with a C++ spring for the tyre, dropped 5 mm: "
           f"{base:6.2f}x real time (rig / baseline = {rtf / base:.2f}; load average "
           f"{os.getloadavg()[0]:.2f})")
+    print(f"  before: the same rig with the body-pose tyre (TyreForceSystem, spatial force): "
+          f"{old:6.2f}x real time (rig / before = {rtf / old:.2f})")
     return [] if ok else [f"quarter car real-time factor {rtf:.2f} < {QUARTER_CAR_TARGET:g}"]
 
 

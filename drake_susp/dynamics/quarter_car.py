@@ -37,11 +37,10 @@ from scipy.linalg import null_space
 
 from drake_susp.core.errors import SimulationDivergedError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
-from drake_susp.dynamics.rig_data import RigSpec, rig_spec_of
+from drake_susp.dynamics.rig_data import RigSpec, load_rig_suspension, rig_spec_of
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
 from drake_susp.dynamics.tyre import (FloatingTyreForceSystem, TyreForceSystem, TyreParams,
                                       TyreWheel, thin_disc_contact)
-from drake_susp.suspension.loader import load_suspension
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.suspension.topology import GROUND, MakeTopology
@@ -318,7 +317,7 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
                          f"got {time_step}")
-    spec = load_suspension(rig.suspension if rig is not None else model)
+    spec = load_rig_suspension(rig.suspension if rig is not None else model)
     if spec.template != "independent":
         raise UsageError(f"{spec.source_file}: field 'template': the quarter-car rig takes an "
                          f"independent suspension, not '{spec.template}'")

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from drake_susp.core.errors import SuspensionDataError
 from drake_susp.suspension.loader import load_suspension, resolve_model_path
 
-__all__ = ["RigSpec", "load_rig", "rig_spec_of"]
+__all__ = ["RigSpec", "load_rig", "load_rig_suspension", "rig_spec_of"]
 
 
 @dataclass(frozen=True)
@@ -58,9 +58,10 @@ def rig_spec_of(spec, suspension=None):
                    str(src))
 
 
-def load_rig(model):
-    """Rig data of ``model`` (a shipped suspension name or a hardpoint YAML
-    path), from its suspension file."""
+def load_rig_suspension(model):
+    """The SuspensionSpec of ``model`` (shipped name or hardpoint YAML path)
+    for a rig; a file in the former rig-file form (``suspension:`` and no
+    hardpoints) gets one message saying where its values now go."""
     import yaml
 
     path = resolve_model_path(model)
@@ -73,4 +74,10 @@ def load_rig(model):
                                   "give the corner load as load_cases.corner_mass and the tyre "
                                   "as vehicle.tyre_vertical_stiffness/_damping in the "
                                   "suspension file, and pass that file")
-    return rig_spec_of(load_suspension(model), suspension=str(model))
+    return load_suspension(model)
+
+
+def load_rig(model):
+    """Rig data of ``model`` (a shipped suspension name or a hardpoint YAML
+    path), from its suspension file."""
+    return rig_spec_of(load_rig_suspension(model), suspension=str(model))

@@ -173,8 +173,9 @@ def test_rig_data_errors(tmp_path):
         load_rig(bad)
     old = tmp_path / "rig.yaml"
     old.write_text("suspension: five_link\ncorner_mass: 300\n")
-    with pytest.raises(SuspensionDataError, match="rig files are no longer read"):
-        load_rig(old)
+    for load in (load_rig, MakeQuarterCarDiagram):
+        with pytest.raises(SuspensionDataError, match="rig files are no longer read"):
+            load(old)
     with pytest.raises(UsageError, match="independent suspension"):
         MakeQuarterCarDiagram("axle_2s1c")
 
