@@ -328,9 +328,7 @@ def test_mutated_suspension_files(capsys, data):
         out_csv = d / "k.csv"
         rc, out, err = _run(capsys, ["kinematics", str(path), "--travel=-2:2:2", "--quiet",
                                      "--csv", str(out_csv)])
-        if _known_gap(rc, err, set()):
-            COUNTS["suspension files: kinematics", _known_gap(rc, err, set())] += 1
-        elif rc == 0:
+        if rc == 0:
             bad = _non_finite_csv(out_csv) - _baseline("suspensions", name, _kinematics_outputs)
             assert not bad, f"non-finite columns {bad}"
             COUNTS["suspension files: kinematics", "ok"] += 1
@@ -340,13 +338,21 @@ def test_mutated_suspension_files(capsys, data):
             COUNTS["suspension files: kinematics", f"error ({kind})"] += 1
         rc, out, err = _run(capsys, ["describe", str(path), "--json"])
         if rc == 0:
-            bad = _non_finite_json(json.loads(out)) - _baseline("suspensions", name,
-                                                                _describe_outputs)
+            bad = (_non_finite_json(json.loads(out)) - _baseline("suspensions", name,
+                                                                 _describe_outputs)
+                   - _deleted_optional_keys())
             assert not bad, f"non-finite values {bad}"
             COUNTS["suspension files: describe", "ok"] += 1
         else:
             kind = _classify_error(rc, out, err, [str(path)] + _link_names(raw))
             COUNTS["suspension files: describe", f"error ({kind})"] += 1
+
+
+def _deleted_optional_keys():
+    """JSON paths of keys the mutation deleted: a file that still loads without
+    them declared them optional, and describe reports an absent optional
+    value (such as a kingpin axis) as null."""
+    return {"." + ".".join(str(k) for k in op[1]) for op in LAST_OPS if op[0] == "delete"}
 
 
 def _link_names(raw):
@@ -371,10 +377,7 @@ def test_mutated_vehicle_files(capsys, data):
         rc, out, err = _run(capsys, ["modal", str(run), "--json", str(out_json), "--no-ride"])
         bad = set() if rc else _modal_non_finite(out_json) - _baseline(
             "vehicles", "kunchev_fig1" if name == "kunchev_base" else name, _modal_outputs)
-        gap = _known_gap(rc, err, bad)
-        if gap:
-            COUNTS["vehicle files: modal", gap] += 1
-        elif rc == 0:
+        if rc == 0:
             assert not bad, f"non-finite values {bad}"
             COUNTS["vehicle files: modal", "ok"] += 1
         else:
@@ -382,19 +385,6 @@ def test_mutated_vehicle_files(capsys, data):
             assert "field '" in err, err
             assert sorted(p.name for p in d.iterdir()) == before
             COUNTS["vehicle files: modal", "error (field)"] += 1
-
-
-def _known_gap(rc, err, bad):
-    """Failures that the data-file schema (the loader's per-field physical
-    ranges and shapes) does not refuse yet: a gravity or sprung mass scaled
-    towards zero passes as 'positive' (Drake's Linearize then raises); a rigid axle left with one wheel
-    reaches LAPACK with a non-square Jacobian.  Each is pinned by a strict xfail test below
-    and counted apart; anything else fails the property."""
-    touched = {op[1][1] for op in LAST_OPS if op[0] in ("scale", "replace")
-               and len(op[1]) > 1 and op[1][0] == "parameters"}
-    if rc == 1 and "not an equilibrium point" in err and "g" in touched:
-        return "known gap (g near 0)"
-    return None
 
 
 def _scaled_base(tmp_path, key, factor):
@@ -405,9 +395,7 @@ def _scaled_base(tmp_path, key, factor):
     return tmp_path / "car.yaml"
 
 
-@pytest.mark.xfail(strict=True, reason="loader: no lower physical bound for g; g = 9.8e-12 "
-                   "m/s^2 reaches Drake's Linearize, which raises (exit 1, traceback)")
-def test_known_gap_gravity_near_zero_is_refused(tmp_path, capsys):
+def test_gravity_near_zero_is_refused(tmp_path, capsys):
     car = _scaled_base(tmp_path, "g", 1e-12)
     rc, out, err = _run(capsys, ["modal", str(car), "--no-ride"])
     assert _classify_error(rc, out, err, ["field 'g'"]) == "field"

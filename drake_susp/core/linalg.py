@@ -1,44 +1,38 @@
-"""Dense LU for the small square Newton systems, by direct LAPACK calls.
+"""Dense factor-and-solve for the small square Newton systems (6 x 6 to
+about 20 x 20), on ``numpy.linalg``.
 
-Kept by measurement (a hand-written piece, issue 6): for the 17 x 17
-Jacobian of five_link, best of 7 x 5000 on this machine,
-``scipy.linalg.lu_factor(check_finite=False)`` takes 12.5 us against 3.7 us
-for ``dgetrf``, and ``scipy.linalg.lu_solve(check_finite=False)`` 13.5 us
-against 0.6 us for ``dgetrs``: the wrappers' argument checking costs more
-than the factorisation.  A sweep point (about 0.1 ms) does one factorisation
-and one to three solves, so the wrappers would make sweeps 20-45 % slower.
-Both calls check LAPACK's ``info`` like the wrappers do."""
+A "factorisation" is the explicit inverse: a sweep point factors once and
+solves one to three times, and for these sizes ``inv`` plus a mat-vec is as
+fast as LAPACK's dgetrf/dgetrs called directly, while the scipy wrappers
+cost 3-20x more per call (measured for issue 6: ``lu_factor`` 12.5 us vs
+``dgetrf`` 3.7 us, ``lu_solve`` 13.5 us vs ``dgetrs`` 0.6 us on the 17 x 17
+five-link Jacobian).  Staying on numpy also keeps ``scipy.linalg`` (about
+0.17 s of imports) off the start-up of ``drake-susp kinematics``
+(benchmarks/startup.py).  The condition number is the exact 1-norm one,
+which LAPACK's dgecon only estimates.  Newton iterations correct the
+round-off of a solve with the inverse, so closures still converge to
+1e-13 m."""
 
 import numpy as np
-from scipy.linalg.lapack import dgecon, dgetrf, dgetrs, dlange
 
 __all__ = ["lu_factor", "lu_solve", "lu_rcond"]
 
 
 def lu_factor(J):
-    """LU factors (lu, piv) of the square matrix J.  Raises
-    np.linalg.LinAlgError if J is exactly singular, ValueError on an
-    illegal argument (LAPACK info < 0)."""
-    lu, piv, info = dgetrf(J)
-    if info > 0:
-        raise np.linalg.LinAlgError("singular matrix")
-    if info < 0:
-        raise ValueError(f"dgetrf: illegal value in argument {-info}")
-    return lu, piv
+    """Factors of the square matrix J (its inverse).  Raises
+    np.linalg.LinAlgError if J is singular or not square."""
+    J = np.asarray(J, dtype=float)
+    if J.ndim != 2 or J.shape[0] != J.shape[1]:
+        raise np.linalg.LinAlgError(f"expected a square matrix, got shape {J.shape}")
+    return np.linalg.inv(J)
 
 
 def lu_solve(factors, b):
-    """Solve J x = b from :func:`lu_factor` output.  Raises ValueError on an
-    illegal argument (LAPACK info < 0, e.g. mismatched sizes)."""
-    x, info = dgetrs(factors[0], factors[1], b)
-    if info != 0:
-        raise ValueError(f"dgetrs: illegal value in argument {-info}")
-    return x
+    """Solve J x = b from :func:`lu_factor` output (b a vector or a matrix of
+    right-hand sides).  Raises ValueError on mismatched sizes."""
+    return factors @ b
 
 
 def lu_rcond(factors, J):
-    """Reciprocal condition number of J (1-norm LAPACK estimate)."""
-    rcond, info = dgecon(factors[0], dlange("1", J))
-    if info != 0:
-        raise ValueError(f"dgecon: illegal value in argument {-info}")
-    return rcond
+    """Reciprocal 1-norm condition number of J: 1 / (|J|_1 |J^-1|_1)."""
+    return 1.0 / (np.linalg.norm(J, 1) * np.linalg.norm(factors, 1))

@@ -57,6 +57,10 @@ _POSITIVE = "positive"        # masses, inertias, radii, lines of action: > 0
 _NONNEG = "nonnegative"       # stiffness, damping, distances: >= 0
 _SIGNED = "signed"            # signed vertical coordinates
 
+#: Gravitational acceleration accepted [m/s^2]: from below the Moon's (1.62)
+#: to above Jupiter's (24.8); a g near zero leaves no static load to linearise about.
+_GRAVITY_RANGE = (0.1, 100.0)
+
 # symbol -> (unit, rule, description)
 SYMBOLS = {
     "g": ("m/s^2", _POSITIVE, "gravitational acceleration"),
@@ -319,6 +323,9 @@ def _number(source, key, entry, unit, rule):
         check.fail(key, f"must be > 0, got {value:g}")
     if rule == _NONNEG and value < 0.0:
         check.fail(key, f"must be >= 0, got {value:g}")
+    if key == "g" and not _GRAVITY_RANGE[0] <= value <= _GRAVITY_RANGE[1]:
+        check.fail(key, f"{value:g} m/s^2 is outside the range of a gravitational acceleration "
+                   f"({_GRAVITY_RANGE[0]:g} to {_GRAVITY_RANGE[1]:g} m/s^2)")
     if key in _NONZERO_LENGTHS and value == 0.0:
         check.fail(key, "must be > 0: a zero-length arm is degenerate (zero-length links are "
                    "refused everywhere)")
