@@ -52,6 +52,9 @@ DRAKE_CHECK_EVERY = 50
 _NODES = 11
 _NODE_MIN_POINTS = 40
 _MAX_NEWTON = 10
+#: The nodes on [-1, 1] and the inverse of their Chebyshev Vandermonde matrix.
+_CHEB_X = -np.cos(np.pi * np.arange(_NODES) / (_NODES - 1))
+_CHEB_VINV = np.linalg.inv(np.polynomial.chebyshev.chebvander(_CHEB_X, _NODES - 1))
 _DEG = 180.0 / np.pi
 
 
@@ -501,33 +504,45 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     RR0 = R0[None] if R0.ndim == 2 else R0
     V = len(P0)
     nd = len(closure.drivers)
-    if base is None:
-        F, _ = closure.take(np.arange(V)).evaluate(P0, RR0, np.zeros((V, nd)), False)
-        base = F[:, closure.n_closure:]
-        base = base if np.iscomplexobj(P0) else base.real
-    base = np.broadcast_to(base, (V, nd)) + 0 * P0[:, :1]   # carry a complex dtype
-    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
     real = not np.iscomplexobj(P0)
-    taylor = _taylor(closure, P0, RR0, base, targets_of)
+    # the design-pose predictor is a constant of (closure, design pose): kept
+    # on the closure for a plain real sweep (the plant's sweeps of one model)
+    key = (P0.tobytes(), RR0.tobytes()) if base is None and real and not closure.stacked \
+        else None
+    cache = closure.__dict__.setdefault("_predictors", {}) if key else {}
+    if key in cache:
+        base, taylor = cache[key]
+    else:
+        if base is None:
+            F, _ = closure.take(np.arange(V)).evaluate(P0, RR0, np.zeros((V, nd)), False)
+            base = F[:, closure.n_closure:]
+            base = base if not real else base.real
+        base = np.broadcast_to(base, (V, nd)) + 0 * P0[:, :1]   # carry a complex dtype
+        taylor = _taylor(closure, P0, RR0, base,
+                         lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :])
+        if key:
+            if len(cache) > 8:
+                cache.clear()
+            cache[key] = base, taylor
+    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
     p_guess = None
     vidx = np.repeat(np.arange(V), N)
     x_all = np.tile(s, V)
     if N >= _NODE_MIN_POINTS and real:
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
-        k = np.arange(_NODES)
-        nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
+        nodes = 0.5 * (lo + hi) + 0.5 * (hi - lo) * _CHEB_X
         vn, xn = np.repeat(np.arange(V), _NODES), np.tile(nodes, V)
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
                                                            targets_of(xn, vn), tol)
         if np.all(ok):
-            # Chebyshev interpolation of (p, R) and of J^-1 through the nodes.
-            x = (2 * nodes - (lo + hi)) / (hi - lo)
-            Vm = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
+            # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
+            # T_k(x) = cos(k arccos x) at the points, times the inverse of the
+            # nodes' (constant) Vandermonde matrix
             Y = np.concatenate([pn, Rn.reshape(-1, 9), Jn.reshape(-1, 36)], axis=1)
             Y = Y.reshape(V, _NODES, 48).transpose(1, 0, 2).reshape(_NODES, V * 48)
-            coef = np.linalg.solve(Vm, Y)
-            Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
-            Y = (Vs @ coef).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
+            x = np.clip((2 * s - (lo + hi)) / (hi - lo), -1.0, 1.0)
+            Vs = np.cos(np.arccos(x)[:, None] * np.arange(_NODES))
+            Y = ((Vs @ _CHEB_VINV) @ Y).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
             p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(-1, 3, 3))
             Jinv_guess = Y[:, 12:].reshape(-1, 6, 6)
     cl = closure.take(vidx)
