@@ -98,6 +98,11 @@ def _dot(a, b, axis=-1):
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
+def _rowdot(a, b):
+    """Row-wise dot products of two (N, k) arrays."""
+    return np.einsum("ij,ij->i", a, b)
+
+
 def _norm(a, axis=-1):
     return np.sqrt(_dot(a, a, axis))
 
@@ -408,8 +413,7 @@ class MinimalClosure:
         # which converges the (linear) imaginary part too
         extra = 1 if np.iscomplexobj(F) else 0
         while True:
-            err = np.abs(F.real).max(axis=1)
-            done = err.max() < tol or it == max_iter
+            done = _absmax(F) < tol or it == max_iter
             if done and extra and it < max_iter:
                 extra, done = 0, False
             if Jinv is None or not done:
@@ -418,9 +422,8 @@ class MinimalClosure:
                 except np.linalg.LinAlgError:
                     return p, R, F, J, None, np.zeros(len(p), bool), it
             if done:
-                ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
-                return p, R, F, J, Jinv, ok, it
-            dx = -(Jinv @ F[:, :, None])[:, :, 0]
+                return p, R, F, J, Jinv, _converged(F, tol), it
+            dx = -_matvec(Jinv, F)
             p = p + dx[:, :3]
             R = _exp_left(dx[:, 3:], R)
             it += 1
@@ -536,12 +539,11 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
                                                            targets_of(xn, vn), tol)
         if np.all(ok):
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
-            # T_k(x) = cos(k arccos x) at the points, times the inverse of the
-            # nodes' (constant) Vandermonde matrix
+            # T_k at the points times the inverse of the nodes' (constant)
+            # Vandermonde matrix
             Y = np.concatenate([pn, Rn.reshape(-1, 9), Jn.reshape(-1, 36)], axis=1)
             Y = Y.reshape(V, _NODES, 48).transpose(1, 0, 2).reshape(_NODES, V * 48)
-            x = np.clip((2 * s - (lo + hi)) / (hi - lo), -1.0, 1.0)
-            Vs = np.cos(np.arccos(x)[:, None] * np.arange(_NODES))
+            Vs = _chebvander((2 * s - (lo + hi)) / (hi - lo))
             Y = ((Vs @ _CHEB_VINV) @ Y).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
             p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(-1, 3, 3))
             Jinv_guess = Y[:, 12:].reshape(-1, 6, 6)
@@ -557,9 +559,22 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
     tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
     rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
-    residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
+    residual = _rowmax_abs(F[:, :closure.n_closure])
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
                         vidx, N)
+
+
+def _chebvander(x):
+    """T_0..T_10 at x (N,) as (N, 11), by the three-term recurrence (what
+    numpy's chebvander computes, with less overhead)."""
+    V = np.empty((_NODES, len(x)))
+    V[0] = 1.0
+    V[1] = x
+    x2 = 2.0 * x
+    for k in range(2, _NODES):
+        np.multiply(x2, V[k - 1], out=V[k])
+        V[k] -= V[k - 2]
+    return V.T
 
 
 def _taylor(closure, P0, R0, base, targets_of, eps=1e-3):
@@ -592,15 +607,13 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     falls back to exact inverses where the approximation is poor."""
     F, J = closure.evaluate(p, R, targets)
     # quality of the interpolated inverse, sampled (it varies smoothly)
-    k = np.r_[0:len(J):7, len(J) - 1]
+    k = np.append(np.arange(0, len(J), 7), len(J) - 1)
     if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
         return closure.newton(p, R, targets, tol, max_iter, exact=True)
     it = 0
     while True:
-        err = np.abs(F.real).max(axis=1)
-        if err.max() < tol or it == max_iter:
-            ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
-            return p, R, F, J, Jinv, ok, it
+        if _absmax(F) < tol or it == max_iter:
+            return p, R, F, J, Jinv, _converged(F, tol), it
         dx = -lsolve(J, Jinv, F)
         p = p + dx[:, :3]
         R = _exp_left(dx[:, 3:], R)
@@ -612,14 +625,48 @@ def lsolve(J, Jinv, b):
     """Solve J x = b (b (N,6)) with an approximate inverse of J (the
     inverse of a Jacobian a small step away, or one interpolated from the
     predictor nodes), refined once: the error |I - Jinv J| is squared."""
-    x = (Jinv @ b[:, :, None])[:, :, 0]
-    return x + (Jinv @ (b - (J @ x[:, :, None])[:, :, 0])[:, :, None])[:, :, 0]
+    x = _matvec(Jinv, b)
+    return x + _matvec(Jinv, b - _matvec(J, x))
+
+
+def _matvec(M, x):
+    """M x for stacks (N,6,6) and (N,6) (einsum: less overhead than matmul
+    on a stack of small matrices)."""
+    return np.einsum("nij,nj->ni", M, x)
+
+
+def _absmax(F):
+    """Largest |real part| of F (nan if any is nan)."""
+    return np.abs(F.real).max()
+
+
+def _rowmax_abs(F):
+    """Largest |real part| of each row of F (N, k), column by column (a
+    reduction over a short axis costs several times more)."""
+    A = np.abs(F.real)
+    m = A[:, 0].copy()
+    for k in range(1, A.shape[1]):
+        np.maximum(m, A[:, k], out=m)
+    return m
+
+
+def _converged(F, tol):
+    """Per point: every row of F below tol and finite."""
+    if _absmax(F) < tol:                     # all converged (a nan fails the test)
+        return np.ones(len(F), bool)
+    return (_rowmax_abs(F) < tol) & np.all(np.isfinite(F.real), axis=1)
 
 
 def _norm1(M):
-    """1-norm of each matrix of a stack."""
+    """1-norm of each matrix of a stack (column sums, written out)."""
     A = np.abs(M.real)
-    return (A[:, 0] + A[:, 1] + A[:, 2] + A[:, 3] + A[:, 4] + A[:, 5]).max(axis=1)
+    s = A[:, 0] + A[:, 1]
+    for k in range(2, 6):
+        s += A[:, k]
+    m = s[:, 0].copy()
+    for k in range(1, 6):
+        np.maximum(m, s[:, k], out=m)
+    return m
 
 
 # -- raw vectors for the K&C columns -----------------------------------------
@@ -652,7 +699,7 @@ def minimal_raw(sol):
     for name, kind, anchor, data in c.springs:
         length, row = spring_rows(sol, name)
         raw[f"len_{name}"] = length
-        raw[f"rate_{name}"] = np.sum(row * tg, axis=1)
+        raw[f"rate_{name}"] = _rowdot(row, tg)
     if spec.steerable and not gb.kingpin and spec.template == "independent":
         raw["omega_steer"], raw["vW_steer"] = _steer_twist(sol)
     return raw
@@ -707,17 +754,7 @@ def spring_rows(sol, name):
         g = c_s[:, None] * k
     else:
         _, row, R_WF, p_B = data
-        c = sol.closure
-        A = c.A[..., row]
-        x = _rotv(R, c.C[..., row])
-        d = x + p - A
-        L = _norm(d)
-        ur = d / L[:, None]
-        uF = _rotTv(R_WF, ur)
-        sb = uF[:, 0]
-        cb2 = 1.0 - sb * sb
-        cb = np.sqrt(cb2)
-        sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
+        A, x, L, ur, uF, sb, cb2, cb, sa, ca = _rod_state(sol, row, R_WF)
         x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
         MpB = np.stack([cb * x0 + sb * z0, sa * sb * x0 + ca * y0 - sa * cb * z0,
                         -ca * sb * x0 + sa * y0 + ca * cb * z0], axis=1)
@@ -731,6 +768,27 @@ def spring_rows(sol, name):
         g = (z - ur * _dot(ur, z)[:, None]) / L[:, None]
     cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
     return cache[name]
+
+
+def _rod_state(sol, row, R_WF):
+    """An SS rod's chassis end A, carrier end x - p (rotated), length L,
+    unit axis ur, its components uF in the rod's chassis frame and the
+    universal angles' sines and cosines; once per rod and solution (the
+    springs and dampers on one rod share it)."""
+    cache = sol.__dict__.setdefault("_rods", {})
+    if row not in cache:
+        c = sol.closure
+        A = c.A[..., row]
+        x = _rotv(sol.R, c.C[..., row])
+        d = x + sol.p - A
+        L = _norm(d)
+        ur = d / L[:, None]
+        uF = _rotTv(R_WF, ur)
+        sb = uF[:, 0]
+        cb2 = 1.0 - sb * sb
+        cb = np.sqrt(cb2)
+        cache[row] = A, x, L, ur, uF, sb, cb2, cb, -uF[:, 1] / cb, uF[:, 2] / cb
+    return cache[row]
 
 
 def _rx_ry(sa, ca, sb, cb):
@@ -763,7 +821,7 @@ def _steer_twist(sol):
             e = np.zeros((N, 6))
             e[:, i] = 1.0
             w = lsolve(sol.J, Jinv, e)
-        t = t - w * (np.sum(cvec * t, axis=1) / (1.0 + np.sum(cvec * w, axis=1)))[:, None]
+        t = t - w * (_rowdot(cvec, t) / (1.0 + _rowdot(cvec, w)))[:, None]
     v, omega = t[:, :3], t[:, 3:]
     wl = c.spec.guided.wheels[0]
     x = _rotv(sol.R, c.carrier[wl.center_point])
@@ -811,6 +869,23 @@ class _PlantMap:
             self.joints.append((j, J.position_start()))
         self.guided = top.body(top.guided)
 
+    def _rods(self, c):
+        """(carrier ends (3,k), chassis ends (3,k), R_WF (k,3,3), q columns)
+        of the SS rods' universal joints, or None; per closure."""
+        cache = self.__dict__.setdefault("_rod_cache", {})
+        hit = cache.get(id(c))
+        if hit is None or hit[0] is not c:
+            rods = [(j, i0) for j, i0 in self.joints
+                    if j.kind == "universal" and j.child in c.rods]
+            rows = [c.rods[j.child][0] for j, _ in rods]
+            val = None if not rods else (
+                np.ascontiguousarray(c.C[:, rows].real), np.ascontiguousarray(c.A[:, rows].real),
+                np.stack([j.X_PF[:3, :3] for j, _ in rods]), np.array([i0 for _, i0 in rods]))
+            if len(cache) > 16:
+                cache.clear()
+            hit = cache[id(c)] = (c, val)
+        return hit[1]
+
     def q(self, sol, q_rack=0.0):
         """(N, nq) plant positions for a MinimalSweep (rack at ``q_rack``)."""
         p, R = sol.p.real, sol.R.real
@@ -819,17 +894,14 @@ class _PlantMap:
         q = np.zeros((N, self.model.plant.num_positions()))
         hp = self.model.spec.hardpoints
         origin = c.origin.real
-        rods = [(j, i0) for j, i0 in self.joints if j.kind == "universal" and j.child in c.rods]
-        if rods:
+        rods = self._rods(c)
+        if rods is not None:
             # all SS rods at once; the rack (locked at 0) is world-aligned, so
             # X_PF is X_WF for a rod on it too
-            rows = [c.rods[j.child][0] for j, _ in rods]
-            u = (R.reshape(-1, 3) @ c.C[:, rows].real).reshape(N, 3, -1) \
-                + p[:, :, None] - c.A[:, rows].real                             # (N, 3, k)
+            C, A, R_WF, cols = rods
+            u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
             u = u / _norm(u, axis=1)[:, None, :]
-            R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
-            uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(rows))], axis=1)  # (N,k,3)
-            cols = np.array([i0 for _, i0 in rods])
+            uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(R_WF))], axis=1)  # (N,k,3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
             q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
         for j, i0 in self.joints:

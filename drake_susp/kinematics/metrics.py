@@ -143,6 +143,8 @@ def _scalar_out(x):
 
 
 def _sigma(sigma):
+    if isinstance(sigma, (int, float)) and sigma in (1, -1):   # the common case, cheaply
+        return float(sigma)
     s = np.asarray(sigma, dtype=float)
     if not np.all(np.abs(s) == 1.0):
         raise UsageError("sigma must be +1 (left wheel) or -1 (right wheel)")
@@ -389,11 +391,14 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     P = _vec(P, "P")
     w, v, P = np.broadcast_arrays(w, v, P)
     w2 = _dot(w, w)
-    rot = np.sqrt(w2).real > omega_tol
+    n = np.sqrt(w2)
+    rot = n.real > omega_tol
     with np.errstate(invalid="ignore", divide="ignore"):
         point = P + _cross(w, v) / w2[..., None]
-        direction = w / np.sqrt(w2)[..., None]
+        direction = w / n[..., None]
         pitch = _dot(w, v) / w2
+    if np.all(rot):                                  # no pure translation: skip the masks
+        return point, direction, _scalar_out(pitch)
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
     direction = np.where(rot[..., None], direction, vdir)

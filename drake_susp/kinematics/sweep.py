@@ -303,7 +303,7 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     R = raw["R"]
     a = np.einsum("nij,j->ni", R, a_B)
     omega = raw["omega"]
-    da = np.cross(omega, a)
+    da = km._cross(omega, a)
     W = raw[f"W_{w.side}"]
     vW = raw[f"vW_{w.side}"]
     i0 = ref
