@@ -210,6 +210,7 @@ class MinimalClosure:
         self.C = np.ascontiguousarray(np.array(C).T)     # (3, m) carrier ends, carrier frame
         self.l = np.array(l)
         self.steer = np.array(steer, bool)
+        self.steer_rows = [int(i) for i in np.flatnonzero(self.steer)]
         self.rack = spec.rack_direction
         self.m = len(l)
         self.sc = None
@@ -353,7 +354,11 @@ class MinimalClosure:
         if jacobian:
             dh = d / n[:, None, :]
             J[:, :m, :3] = dh.transpose(0, 2, 1)
-            J[:, :m, 3:] = _cross(RCc, dh, axis=1).transpose(0, 2, 1)
+            a0, a1, a2 = RCc[:, 0], RCc[:, 1], RCc[:, 2]       # RCc x dh, row by row
+            b0, b1, b2 = dh[:, 0], dh[:, 1], dh[:, 2]
+            J[:, :m, 3] = a1 * b2 - a2 * b1
+            J[:, :m, 4] = a2 * b0 - a0 * b2
+            J[:, :m, 5] = a0 * b1 - a1 * b0
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
@@ -557,7 +562,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
                                                  targets_of(x_all, vidx), tol, Jinv_guess)
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
-    tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
+    tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)), range(closure.n_closure, 6))
     rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
     residual = _rowmax_abs(F[:, :closure.n_closure])
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
@@ -621,11 +626,18 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
         F, J = closure.evaluate(p, R, targets)
 
 
-def lsolve(J, Jinv, b):
+def lsolve(J, Jinv, b, cols=None):
     """Solve J x = b (b (N,6)) with an approximate inverse of J (the
     inverse of a Jacobian a small step away, or one interpolated from the
-    predictor nodes), refined once: the error |I - Jinv J| is squared."""
-    x = _matvec(Jinv, b)
+    predictor nodes), refined once: the error |I - Jinv J| is squared.
+    ``cols``: the only nonzero columns of b, if known (a cheaper first
+    product)."""
+    if cols is None:
+        x = _matvec(Jinv, b)
+    elif len(cols) == 1:
+        x = Jinv[:, :, cols[0]] * b[:, cols[0], None]
+    else:
+        x = np.einsum("nij,nj->ni", Jinv[:, :, cols], b[:, cols])
     return x + _matvec(Jinv, b - _matvec(J, x))
 
 
@@ -755,17 +767,17 @@ def spring_rows(sol, name):
     else:
         _, row, R_WF, p_B = data
         A, x, L, ur, uF, sb, cb2, cb, sa, ca = _rod_state(sol, row, R_WF)
+        # all in the rod's chassis frame F, rotated to world once at the end
         x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
-        MpB = np.stack([cb * x0 + sb * z0, sa * sb * x0 + ca * y0 - sa * cb * z0,
-                        -ca * sb * x0 + sa * y0 + ca * cb * z0], axis=1)
-        r = _rotv_any(R_WF, MpB)                           # S - A
-        u = A + r - anchor
+        w = sb * x0 - cb * z0
+        r = np.stack([cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w], axis=1)  # S - A
+        u = r + _rotTv(R_WF, A - anchor)
         length = _norm(u)
-        y = _rotTv(R_WF, _cross(r, u / length[:, None]))   # (r x u_hat) in F
+        y = _cross(r, u) / length[:, None]                 # r x u_hat
         m_y = ca * y[:, 1] + sa * y[:, 2]
-        z = np.stack([m_y / cb, -uF[:, 2] * y[:, 0] / cb2, uF[:, 1] * y[:, 0] / cb2], axis=1)
-        z = _rotv_any(R_WF, z)
-        g = (z - ur * _dot(ur, z)[:, None]) / L[:, None]
+        yb = y[:, 0] / cb2
+        z = np.stack([m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb], axis=1)
+        g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[:, None]) / L[:, None])
     cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
     return cache[name]
 
@@ -805,11 +817,11 @@ def _steer_twist(sol):
     N = len(sol.s)
     b = np.zeros((N, 6), dtype=sol.p.dtype)
     # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
-    for i in np.flatnonzero(c.steer):
+    for i in c.steer_rows:
         d = _rotv(sol.R, c.C[..., i]) + sol.p - c.A[..., i]
         b[:, i] = _dot(d, c.rack) / _norm(d)
     Jinv = sol.Jinv
-    t = lsolve(sol.J, Jinv, b)
+    t = lsolve(sol.J, Jinv, b, c.steer_rows)
     spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
     if spring is not None:
         i = c.n_closure                                   # the travel row
@@ -837,18 +849,29 @@ def minimal_columns(sol, params=None):
     from drake_susp.kinematics import sweep as ks
     c = sol.closure
     raw = minimal_raw(sol)
-    springs = [(name, "ground", anchor, None, None, kind) for name, kind, anchor, _ in c.springs]
     spec = c.spec
     ref = 0 if sol.variant is None else sol.variant * sol.n_points
     if spec.template == "rigid_axle":
         return ks._axle_columns(raw, spec.guided.wheels, c.mode, ref)
-    import dataclasses
-    wheels = tuple(dataclasses.replace(w, loaded_radius=c.radius[w.side])
-                   for w in spec.guided.wheels)
-    view = dataclasses.replace(spec, hardpoints=c.hp,
-                               guided=dataclasses.replace(spec.guided, wheels=wheels))
-    return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False,
-                              params=params, ref=ref)
+    view, springs = _column_view(c)
+    return ks._corner_columns(raw, view, springs, steer=False, params=params, ref=ref)
+
+
+def _column_view(c):
+    """The spec as the closure sees it (its hardpoints and wheel radii) and
+    its springs in the plant route's form; once per closure."""
+    hit = c.__dict__.get("_view")
+    if hit is None or hit[0] is not c.hp or hit[1] is not c.radius:
+        import dataclasses
+        spec = c.spec
+        wheels = tuple(dataclasses.replace(w, loaded_radius=c.radius[w.side])
+                       for w in spec.guided.wheels)
+        view = dataclasses.replace(spec, hardpoints=c.hp,
+                                   guided=dataclasses.replace(spec.guided, wheels=wheels))
+        springs = SimpleNamespace(springs=[(name, "ground", anchor, None, None, kind)
+                                           for name, kind, anchor, _ in c.springs])
+        hit = c.__dict__["_view"] = (c.hp, c.radius, view, springs)
+    return hit[2], hit[3]
 
 
 # -- the plant route's bookkeeping: q, sampled residuals ----------------------

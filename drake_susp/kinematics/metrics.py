@@ -94,8 +94,13 @@ def _num(x):
     """x as a float array, or as a complex one if it is complex (the
     formulas here are analytic, so a complex step through them gives exact
     first derivatives; see drake_susp.studies.sensitivity)."""
+    if type(x) is np.ndarray and x.dtype in _NUM_DTYPES:     # the common case, cheaply
+        return x
     x = np.asarray(x)
     return x if np.iscomplexobj(x) else x.astype(float, copy=False)
+
+
+_NUM_DTYPES = (np.dtype(float), np.dtype(complex))
 
 
 def atan2(y, x):
