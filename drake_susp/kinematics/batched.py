@@ -930,8 +930,7 @@ class _PlantMap:
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
                 from drake_susp.kinematics.metrics import rpy_from_rotation
-                rx, ry, rz = rpy_from_rotation(R)
-                q[:, i0:i0 + 3] = np.column_stack([rx, ry, rz])
+                q[:, i0], q[:, i0 + 1], q[:, i0 + 2] = rpy_from_rotation(R)
                 q[:, i0 + 3:i0 + 6] = p - j.X_PF[:3, 3]
             elif j.kind == "prismatic" and j.child == "steering_rack":
                 q[:, i0] = q_rack
@@ -992,15 +991,9 @@ def design_pose(model, options):
 def check_with_plant(model, q, flagged, every=DRAKE_CHECK_EVERY):
     """Closure residual [m] recomputed by the plant at the sample points
     (first, last, every ``every``-th, flagged).  Returns {index: residual}."""
-    closure = _plant_closure(model)
     idx = sorted(set(range(0, len(q), every)) | {len(q) - 1} | set(np.flatnonzero(flagged)))
-    out = {}
-    nc = closure.n_constraints
-    for i in idx:
-        closure.set_positions(q[i])
-        r, _ = closure.evaluate(jacobians=False)
-        out[int(i)] = float(np.max(np.abs(r[:nc])))
-    return out
+    res = _plant_closure(model).closure_residuals(q[idx])
+    return dict(zip(map(int, idx), res.tolist()))
 
 
 _CLOSURES = {}

@@ -275,6 +275,23 @@ class LoopClosure:
             self._index()
         return (X[:, self._iA] - X[:, self._iB]).T.ravel()
 
+    def closure_residuals(self, qs):
+        """Largest ball-constraint residual [m] (max |component|, world axes)
+        at each of the positions ``qs`` (k, nq): one SetPositions and one
+        CalcPointsPositions per body carrying points, per q."""
+        kin = self.kin
+        P = np.empty((len(qs), 3, 0))
+        for k, q in enumerate(qs):
+            self.set_positions(q)
+            kin.update(jacobians=False)
+            if k == 0:
+                P = np.empty((len(qs),) + kin.P.shape)
+            P[k] = kin.P
+        if getattr(self, "_layout", None) != kin.layout:
+            self._index()
+        return np.abs(P[:, :, self._iA] - P[:, :, self._iB]).max(axis=(1, 2)) if len(qs) \
+            else np.zeros(0)
+
     def link_residuals(self, r):
         """Largest closure residual [m] of each link."""
         out = {}

@@ -619,6 +619,9 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     cy = _hypot(R[..., 0, 0], R[..., 1, 0])
     phi_y = atan2(-R[..., 2, 0], cy)
     lock = cy.real <= gimbal_tol
+    if not np.any(lock):                             # no gimbal lock: skip the masks
+        return (_scalar_out(atan2(R[..., 2, 1], R[..., 2, 2])), _scalar_out(phi_y),
+                _scalar_out(atan2(R[..., 1, 0], R[..., 0, 0])))
     phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))
     # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
     phi_z = np.where(lock, atan2(-R[..., 0, 1], R[..., 1, 1]),
