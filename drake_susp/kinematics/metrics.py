@@ -126,12 +126,21 @@ def _abs(x):
 
 def _cross(a, b):
     """a x b over the last axis (np.cross without its axis handling)."""
-    a, b = np.broadcast_arrays(a, b)
+    if a.shape != b.shape:
+        a, b = np.broadcast_arrays(a, b)
     out = np.empty(a.shape, dtype=np.result_type(a, b))
     out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
     out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
     out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
     return out
+
+
+def _broadcast(*arrays):
+    """np.broadcast_arrays, skipped when the shapes already agree."""
+    shape = arrays[0].shape
+    if all(a.shape == shape for a in arrays[1:]):
+        return arrays
+    return np.broadcast_arrays(*arrays)
 
 
 def _vec(x, name="vector"):
@@ -394,7 +403,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_P, "v_P")
     P = _vec(P, "P")
-    w, v, P = np.broadcast_arrays(w, v, P)
+    w, v, P = _broadcast(w, v, P)
     w2 = _dot(w, w)
     n = np.sqrt(w2)
     rot = n.real > omega_tol
@@ -427,12 +436,12 @@ def front_view_instant_centre(omega, v_W, W, tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    w, v, W = np.broadcast_arrays(w, v, W)
+    w, v, W = _broadcast(w, v, W)
     with np.errstate(invalid="ignore", divide="ignore"):
         off = np.stack([np.zeros(w.shape[:-1]), -v[..., 2] / w[..., 0],
                         v[..., 1] / w[..., 0]], axis=-1)
     ok = np.abs(w[..., 0]) > tol
-    return np.where(ok[..., None], W + off, np.nan)
+    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
@@ -443,12 +452,12 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    w, v, W = np.broadcast_arrays(w, v, W)
+    w, v, W = _broadcast(w, v, W)
     with np.errstate(invalid="ignore", divide="ignore"):
         off = np.stack([v[..., 2] / w[..., 1], np.zeros(w.shape[:-1]),
                         -v[..., 0] / w[..., 1]], axis=-1)
     ok = np.abs(w[..., 1]) > tol
-    return np.where(ok[..., None], W + off, np.nan)
+    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
 
 
 def point_velocity(omega, v_W, W, P):
