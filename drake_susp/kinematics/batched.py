@@ -534,12 +534,13 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             cache[key] = base, taylor
     targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
     p_guess = None
-    vidx = np.repeat(np.arange(V), N)
-    x_all = np.tile(s, V)
+    vidx = np.zeros(N, int) if V == 1 else np.repeat(np.arange(V), N)
+    x_all = s.copy() if V == 1 else np.tile(s, V)
     if N >= _NODE_MIN_POINTS and real:
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
         nodes = 0.5 * (lo + hi) + 0.5 * (hi - lo) * _CHEB_X
-        vn, xn = np.repeat(np.arange(V), _NODES), np.tile(nodes, V)
+        vn, xn = (np.zeros(_NODES, int), nodes) if V == 1 else \
+            (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
                                                            targets_of(xn, vn), tol)
         if np.all(ok):
@@ -982,10 +983,20 @@ def design_pose(model, options):
     guided body."""
     from drake_susp.kinematics.assembly import AssembleModel
     q0, report = AssembleModel(model, options)
-    plant, ctx = model.plant, model.context
-    plant.SetPositions(ctx, q0)
-    X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
-    return X[:3, 3].copy(), X[:3, :3].copy(), q0, report
+    hit = _DESIGN_POSES.get(id(model))
+    if hit is None or hit[0] is not model or not np.array_equal(hit[1], q0):
+        plant, ctx = model.plant, model.context
+        plant.SetPositions(ctx, q0)
+        X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
+        if len(_DESIGN_POSES) > 64:
+            _DESIGN_POSES.clear()
+        hit = _DESIGN_POSES[id(model)] = (model, q0.copy(), X[:3, 3].copy(), X[:3, :3].copy())
+    return hit[2].copy(), hit[3].copy(), q0, report
+
+
+#: model id -> (model, assembled q, its guided-body pose): the pose of the
+#: plant's assembled q, recomputed whenever the assembly gives another q
+_DESIGN_POSES = {}
 
 
 def check_with_plant(model, q, flagged, every=DRAKE_CHECK_EVERY):
