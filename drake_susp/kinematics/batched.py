@@ -107,6 +107,13 @@ def _norm(a, axis=-1):
     return np.sqrt(_dot(a, a, axis))
 
 
+#: v @ _SKEW is [v]x, row-major flattened (entries 0, +-v_i: exact).
+_SKEW = np.zeros((3, 9))
+_SKEW[0, 7], _SKEW[0, 5] = 1.0, -1.0
+_SKEW[1, 2], _SKEW[1, 6] = 1.0, -1.0
+_SKEW[2, 3], _SKEW[2, 1] = 1.0, -1.0
+
+
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
     th2 = _dot(dth, dth)
@@ -119,9 +126,7 @@ def _exp_left(dth, R):
         th = np.sqrt(np.where(small, 1.0, th2))
         a = np.where(small, 1.0 - th2 / 6.0, np.sin(th) / th)
         b = np.where(small, 0.5 - th2 / 24.0, (1.0 - np.cos(th)) / (th * th))
-    x, y, z = dth[:, 0], dth[:, 1], dth[:, 2]
-    zero = np.zeros_like(x)
-    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=1).reshape(-1, 3, 3)
+    K = (dth @ _SKEW).reshape(-1, 3, 3)                  # [dth]x, exactly
     KR = K @ R
     return R + a[:, None, None] * KR + b[:, None, None] * (K @ KR)
 
