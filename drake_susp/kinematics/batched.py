@@ -930,7 +930,7 @@ class _PlantMap:
             C, A, R_WF, cols = rods
             u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
             u = u / _norm(u, axis=1)[:, None, :]
-            uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(R_WF))], axis=1)  # (N,k,3)
+            uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
             q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
         for j, i0 in self.joints:
