@@ -21,7 +21,7 @@ def main(argv=None):
             print(__doc__)
             return 0
         argv = ["kunchev_fig1"] + argv
-    if "--out" not in argv:
+    if not any(a == "--out" or a.startswith("--out=") for a in argv):
         argv += ["--out", "ride_out"]
     return cli_main(["ride"] + argv)
 

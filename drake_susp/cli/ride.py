@@ -12,9 +12,14 @@ Logic: drake_susp.dynamics.vehicle_ride.
 """
 
 import sys
-import math
+
+from drake_susp.cli.common import (bounded_float, bounded_int, check_simulation_size,
+                                   output_dir)
 
 __all__ = ["add_parser", "run"]
+
+#: Most log samples (= fixed integrator steps) a ride run starts.
+MAX_LOG_SAMPLES = 2e6
 
 
 def add_parser(sub):
@@ -22,17 +27,19 @@ def add_parser(sub):
                        description=__doc__.split("\n\n")[0])
     p.add_argument("vehicle", help="shipped vehicle model (kunchev_fig1 ...) or parameter file")
     p.add_argument("--class", dest="road_class", default="C", help="ISO 8608 class A-H")
-    p.add_argument("--seed", type=int, default=0, help="ISO 8608 random seed")
-    p.add_argument("--fade", type=float, default=5.0,
+    p.add_argument("--seed", type=bounded_int(0, 2**32 - 1, "random seed"), default=0,
+                   help="ISO 8608 random seed")
+    p.add_argument("--fade", type=bounded_float("fade"), default=5.0,
                    help="ISO 8608 fade-in distance [m] (default 5)")
     p.add_argument("--road", help="any road spec instead of the ISO road, e.g. "
                                   "bump:height_mm=80:length_m=0.5:side=left")
-    p.add_argument("--speed", type=float, default=20.0, help="[m/s]")
-    p.add_argument("--duration", type=float, default=5.0, help="[s]")
+    p.add_argument("--speed", type=bounded_float("ride_speed", allow_zero=True), default=20.0, help="[m/s]")
+    p.add_argument("--duration", type=bounded_float("duration"), default=5.0, help="[s]")
     p.add_argument("--model", default="linear", choices=["linear", "full"],
                    help="linearised vehicle (default) or the full plant with lift-off")
-    p.add_argument("--rate", type=float, default=1000.0, help="logging rate [Hz]")
-    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--rate", type=bounded_float("rate"), default=1000.0,
+                   help="logging rate [Hz] (the fixed integrator step is 1/rate)")
+    p.add_argument("--out", type=output_dir, required=True, help="output folder")
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
@@ -40,16 +47,11 @@ def add_parser(sub):
 
 
 def _check(args):
-    from drake_susp.core.errors import UsageError
-
-    for opt, val, lo in (("--speed", args.speed, 0.0), ("--duration", args.duration, None),
-                         ("--rate", args.rate, None), ("--fade", args.fade, 0.0)):
-        ok = math.isfinite(val) and (val >= lo if lo is not None else val > 0)
-        if not ok:
-            raise UsageError(f"{opt}: must be a finite number {'>= 0' if lo is not None else '> 0'}"
-                             f", got {val:g}")
-    if args.duration * args.rate > 2e6:
-        raise UsageError("--duration x --rate gives more than 2e6 log samples")
+    """The option values are range-checked by their types; here the size of
+    the run: every fixed step is logged."""
+    check_simulation_size(args.duration, args.duration * args.rate,
+                          f"--duration {args.duration:g} s at --rate {args.rate:g} Hz",
+                          max_steps=MAX_LOG_SAMPLES)
 
 
 def run(args):

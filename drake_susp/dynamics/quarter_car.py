@@ -5,8 +5,9 @@ The suspension's loop-closed linkage is loaded from its SDFormat file
 on a discrete SAP plant, ball constraints included.  The rig edits the
 parsed XML in four places, and nothing else:
 
-- the ``ground`` link becomes the sprung mass (the corner mass of the rig
-  file) and its weld to the world a vertical prismatic joint
+- the ``ground`` link becomes the sprung mass (the suspension file's static
+  corner load ``load_cases.corner_mass`` less the linkage's own mass, so the
+  static tyre load is the corner load) and its weld to the world a vertical prismatic joint
   ``chassis_bounce`` (kept as a weld with ``chassis_fixed=True``);
 - the steering-rack slider is welded (steering held);
 - the spring's free length is set so that the design pose is the static
@@ -36,10 +37,10 @@ from scipy.linalg import null_space
 
 from drake_susp.core.errors import SimulationDivergedError, UsageError
 from drake_susp.dynamics.log import SimulationLog, run_metadata
-from drake_susp.dynamics.rig_data import RigSpec, load_rig
+from drake_susp.dynamics.rig_data import RigSpec, load_rig_suspension, rig_spec_of
 from drake_susp.dynamics.road import MakeRoadSource, parse_road_spec
-from drake_susp.dynamics.tyre import TyreForceSystem, TyreParams, TyreWheel, thin_disc_contact
-from drake_susp.suspension.loader import load_suspension
+from drake_susp.dynamics.tyre import (FloatingTyreForceSystem, TyreForceSystem, TyreParams,
+                                      TyreWheel, thin_disc_contact)
 from drake_susp.suspension.sdf_export import DRAKE_XMLNS, shipped_sdf_path
 from drake_susp.suspension.sdf_model import read_sdf_constraints
 from drake_susp.suspension.topology import GROUND, MakeTopology
@@ -47,7 +48,7 @@ from drake_susp.suspension.topology import GROUND, MakeTopology
 __all__ = ["QuarterCarRig", "MakeQuarterCarDiagram", "LOG_COLUMNS", "RunQuarterCar",
            "QuarterCarRun", "RigRun", "AdvanceRig", "QuarterCarModes", "QuarterCarModalAnalysis",
            "DiscreteLinearizationFrequencies", "LinearizeQuarterCar", "fit_free_decay_hz",
-           "rig_energy", "mechanical_energy", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
+           "rig_energy", "mechanical_energy", "linkage_mass", "lifted_positions", "motion_basis", "check_time_step", "BOUNCE_JOINT"]
 
 BOUNCE_JOINT = "chassis_bounce"
 _NS = f"{{{DRAKE_XMLNS}}}"
@@ -176,29 +177,48 @@ def _contact_point(X_WB, tyre, radius):
     return W + radius * thin_disc_contact(W, a, 0.0, radius).down_W
 
 
-def AddTyre(builder, plant, tyre):
-    """Add the shared thin-disc tyre (:class:`TyreForceSystem`) of ``tyre``
-    on ``plant`` and connect it.  Returns (tyre system, road_z input port,
-    road_zdot input port); road_z is measured from the design ground
-    height ``tyre.z0`` (a constant added here)."""
-    from pydrake.systems.primitives import Adder, ConstantVectorSource
+def AddTyre(builder, plant, tyre, floating=None):
+    """Add the shared thin-disc tyre of ``tyre`` on ``plant`` and connect
+    it.  On a floating carrier (``floating`` None: when the body is one) the
+    tyre is :class:`FloatingTyreForceSystem` (one Python evaluation per
+    step, generalized forces from the state vector), else
+    :class:`TyreForceSystem` (spatial force from the body poses); both
+    evaluate the same thin-disc functions.  Returns (radial force output
+    port [N], road_z input port, road_zdot input port); road_z is measured
+    from the design ground height ``tyre.z0`` (a constant added here)."""
+    from pydrake.systems.primitives import Adder, ConstantVectorSource, Demultiplexer
 
     body = plant.GetBodyByName(tyre.body)
     wheel = TyreWheel(int(body.index()), tuple(tyre.p_BW), tuple(tyre.a_B),
                       TyreParams(tyre.k, tyre.c, tyre.r0), name=tyre.body)
-    sys = builder.AddSystem(TyreForceSystem(wheel))
+    if floating is None:
+        floating = body.is_floating_base_body() and body.has_quaternion_dofs()
+    if floating:
+        n_v = plant.num_velocities()
+        sys = builder.AddSystem(FloatingTyreForceSystem(
+            wheel, body.floating_positions_start(), body.floating_velocities_start_in_v(),
+            plant.num_positions(), n_v))
+        builder.Connect(plant.get_state_output_port(), sys.GetInputPort("state"))
+        split = builder.AddSystem(Demultiplexer([n_v, 1, 1]))
+        split.set_name("tyre_split")
+        builder.Connect(sys.GetOutputPort("forces"), split.get_input_port())
+        builder.Connect(split.get_output_port(0), plant.get_applied_generalized_force_input_port())
+        force_port = split.get_output_port(1)
+    else:
+        sys = builder.AddSystem(TyreForceSystem(wheel))
+        builder.Connect(plant.get_body_poses_output_port(), sys.GetInputPort("body_poses"))
+        builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                        sys.GetInputPort("body_spatial_velocities"))
+        builder.Connect(sys.GetOutputPort("spatial_forces"),
+                        plant.get_applied_spatial_force_input_port())
+        force_port = sys.GetOutputPort("contact_force_N")
     sys.set_name("tyre")
-    builder.Connect(plant.get_body_poses_output_port(), sys.GetInputPort("body_poses"))
-    builder.Connect(plant.get_body_spatial_velocities_output_port(),
-                    sys.GetInputPort("body_spatial_velocities"))
-    builder.Connect(sys.GetOutputPort("spatial_forces"),
-                    plant.get_applied_spatial_force_input_port())
     ground = builder.AddSystem(ConstantVectorSource([tyre.z0]))
     ground.set_name("design_ground_height")
     add = builder.AddSystem(Adder(2, 1))
     builder.Connect(ground.get_output_port(), add.get_input_port(1))
     builder.Connect(add.get_output_port(), sys.GetInputPort("road_z"))
-    return sys, add.get_input_port(0), sys.GetInputPort("road_zdot")
+    return force_port, add.get_input_port(0), sys.GetInputPort("road_zdot")
 
 
 def _DesignLoads(plant, context, balls, spring, tyre_body, C_W):
@@ -262,7 +282,7 @@ class QuarterCarRig:
 
 
 def _preloaded_spring(springs, spec):
-    stiff = [s for s in springs if s.stiffness > 0]
+    stiff = [s for s in springs if s.is_spring]
     if len(stiff) != 1:
         raise UsageError(f"{spec.source_file}: field 'force_elements': the quarter-car rig "
                          f"preloads exactly one spring; found {len(stiff)}")
@@ -271,11 +291,14 @@ def _preloaded_spring(springs, spec):
 
 def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s=None,
                           time_step=1e-3, damper_scale=1.0, tyre_damping_scale=1.0,
-                          chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0):
+                          chassis_fixed=False, log_period=1e-3, sdf_path=None, payload_kg=0.0,
+                          floating_tyre=None):
     """Build the quarter-car Diagram of suspension ``model``.
 
-    ``model``: shipped suspension name (with a shipped rig file) or a rig
-    YAML path; ``rig``: a RigSpec or rig file overriding the shipped one.
+    ``model``: shipped suspension name or hardpoint YAML path (its
+    ``load_cases.corner_mass`` and ``vehicle`` tyre are the rig data,
+    :func:`~drake_susp.dynamics.rig_data.load_rig`); ``rig``: a RigSpec
+    overriding them (e.g. Fallah's stiff wheel pad).
     ``road``: None exports vector input ports ``road_z`` and ``road_zdot``
     [m, m/s, from the design ground]; otherwise a RoadSpec or its text
     (:func:`~drake_susp.dynamics.road.parse_road_spec`), played at
@@ -284,21 +307,21 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     damper (0: off); ``chassis_fixed`` welds the sprung mass to the world
     (Fallah's rig); ``log_period`` [s] of the state and tyre loggers;
     ``sdf_path`` overrides the shipped SDFormat file; ``payload_kg`` is
-    added to the sprung mass after the preload is set (a static load
+    added to the sprung mass (derived from the corner load) after the
+    preload is set (a static load
     increment, for sag checks).  ``tyre_damping_scale`` multiplies the
-    tyre's radial damping.  Returns a
+    tyre's radial damping.  ``floating_tyre`` (None: automatic) selects the
+    tyre system (:func:`AddTyre`; False: the spatial-force one, for
+    comparison).  Returns a
     :class:`QuarterCarRig`."""
     if not time_step > 0:
         raise UsageError(f"field 'dt': must be > 0 (ball constraints need a discrete plant), "
                          f"got {time_step}")
-    if isinstance(rig, RigSpec):
-        rig_spec = rig
-    else:
-        rig_spec = load_rig(rig if rig is not None else model)
-    spec = load_suspension(rig_spec.suspension)
+    spec = load_rig_suspension(rig.suspension if rig is not None else model)
     if spec.template != "independent":
         raise UsageError(f"{spec.source_file}: field 'template': the quarter-car rig takes an "
                          f"independent suspension, not '{spec.template}'")
+    rig_spec = rig if rig is not None else rig_spec_of(spec, str(model))
     sdf_path = sdf_path or shipped_sdf_path(spec.name)
     balls, springs = read_sdf_constraints(sdf_path)
     spring = _preloaded_spring(springs, spec)
@@ -309,9 +332,16 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
 
     # Statics on the free rig: the preload and the tyre load at design.
     probe_builder = DiagramBuilder()
-    probe = _parse(probe_builder, _rig_sdf_text(sdf_path, rig_spec.corner_mass, False, {}, 1.0),
-                   time_step)
+    probe = _parse(probe_builder, _rig_sdf_text(sdf_path, 1.0, False, {}, 1.0), time_step)
     ctx = probe.CreateDefaultContext()
+    # The corner load is the whole rig's weight: the sprung mass is what the
+    # linkage bodies leave of it.
+    sprung_mass = rig_spec.corner_mass - linkage_mass(probe)
+    if not sprung_mass > 0:
+        raise UsageError(f"{rig_spec.source_file}: field 'load_cases.corner_mass': "
+                         f"{rig_spec.corner_mass:g} kg does not exceed the linkage's own mass "
+                         f"{linkage_mass(probe):.3g} kg")
+    probe.GetBodyByName(GROUND).SetMass(ctx, sprung_mass)
     body = probe.GetBodyByName(spec.guided.name)
     X_WB = probe.EvalBodyPoseInWorld(ctx, body)
     tyre = _Tyre(spec.guided.name, p_BW, a_B, wheel.loaded_radius, rig_spec.tyre_stiffness,
@@ -319,19 +349,20 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
     C_W = _contact_point(X_WB, tyre, wheel.loaded_radius)
     T, W = _DesignLoads(probe, ctx, balls, spring, spec.guided.name, C_W)
     if W <= 0:
-        raise UsageError(f"{rig_spec.source_file}: field 'corner_mass': the design pose needs a "
+        raise UsageError(f"{rig_spec.source_file}: field 'load_cases.corner_mass': the design "
+                         f"pose needs a "
                          f"tyre load of {W:.1f} N; the corner cannot stand on its tyre")
     L_design, _, _ = _line(probe, ctx, spring)
-    free_length = L_design - T / spring.stiffness
+    free_length = L_design - T / spring.stiffness_N_per_m
     tyre.r0 = wheel.loaded_radius + W / tyre.k
     tyre.z0 = float(C_W[2])
 
-    text = _rig_sdf_text(sdf_path, rig_spec.corner_mass + payload_kg, chassis_fixed,
+    text = _rig_sdf_text(sdf_path, sprung_mass + payload_kg, chassis_fixed,
                          {spring.name: free_length}, damper_scale)
     builder = DiagramBuilder()
     plant = _parse(builder, text, time_step)
     plant.set_name("plant")
-    tyre_sys, z_in, zdot_in = AddTyre(builder, plant, tyre)
+    tyre_force, z_in, zdot_in = AddTyre(builder, plant, tyre, floating_tyre)
     if road is None:
         builder.ExportInput(z_in, "road_z")
         builder.ExportInput(zdot_in, "road_zdot")
@@ -352,18 +383,18 @@ def MakeQuarterCarDiagram(model, rig=None, road=None, speed_mps=10.0, duration_s
         builder.Connect(z_port, sink.get_input_port())
         loggers["road_z"] = sink
     for name, port in (("state", plant.get_state_output_port()),
-                       ("tyre_force", tyre_sys.GetOutputPort("contact_force_N"))):
+                       ("tyre_force", tyre_force)):
         sink = builder.AddSystem(VectorLogSink(port.size(), log_period))
         sink.set_name(f"log_{name}")
         builder.Connect(port, sink.get_input_port())
         loggers[name] = sink
     diagram = builder.Build()
     rig_springs = [dataclasses.replace(
-        d, free_length=free_length if d.name == spring.name else d.free_length,
-        damping=d.damping * damper_scale) for d in springs]
+        d, free_length_m=free_length if d.name == spring.name else d.free_length_m,
+        damping_N_s_per_m=d.damping_N_s_per_m * damper_scale) for d in springs]
     return QuarterCarRig(diagram, plant, spec, rig_spec, time_step, chassis_fixed, balls,
-                         rig_springs, spring.name, T, spring.free_length, W, tyre,
-                         rig_spec.corner_mass + payload_kg, plant.GetDefaultPositions(), loggers,
+                         rig_springs, spring.name, T, spring.free_length_m, W, tyre,
+                         sprung_mass + payload_kg, plant.GetDefaultPositions(), loggers,
                          road is None, road_spec, float(speed_mps), text, str(sdf_path))
 
 
@@ -403,7 +434,7 @@ def rig_energy(rig, plant_context, road_z=0.0):
 
 
 def mechanical_energy(plant, plant_context, springs):
-    """Kinetic + gravity + spring-damper (``springs``: SpringDamperDef list)
+    """Kinetic + gravity + spring-damper (``springs``: core.elements.SpringDamper list)
     + rpy-bushing potential energy [J] at ``plant_context``.  (Drake's
     CalcPotentialEnergy does not cover the rpy bushing.)"""
     from pydrake.math import RollPitchYaw
@@ -418,7 +449,7 @@ def mechanical_energy(plant, plant_context, springs):
             plant.EvalBodyPoseInWorld(ctx, body) @ body.default_com())[2]
     for s in springs:
         L, _, _ = _line(plant, ctx, s)
-        E += 0.5 * s.stiffness * (L - s.free_length) ** 2
+        E += 0.5 * s.stiffness_N_per_m * (L - s.free_length_m) ** 2
     for i in range(plant.num_force_elements()):
         f = plant.get_force_element(ForceElementIndex(i))
         if isinstance(f, LinearBushingRollPitchYaw):
@@ -442,11 +473,11 @@ def check_time_step(rig):
     wheel rate on the unsprung mass.  Raises UsageError naming the
     element."""
     dt = rig.time_step
-    m_u = _unsprung_mass(rig)
+    m_u = linkage_mass(rig.plant)
     s = rig.spring()
     ctx = rig.plant.CreateDefaultContext()
     limit = (2.0 / dt) ** 2
-    for name, k in (("tyre radial stiffness", rig.tyre.k), (f"spring '{s.name}'", s.stiffness)):
+    for name, k in (("tyre radial stiffness", rig.tyre.k), (f"spring '{s.name}'", s.stiffness_N_per_m)):
         if k / m_u > limit:
             raise UsageError(f"{rig.rig.source_file}: field 'dt': {dt:g} s is too large for the "
                              f"{name} ({k:.4g} N/m on {m_u:.3g} kg: k/m = {k / m_u:.4g} s^-2 "
@@ -454,8 +485,9 @@ def check_time_step(rig):
     del ctx
 
 
-def _unsprung_mass(rig):
-    plant = rig.plant
+def linkage_mass(plant):
+    """Mass [kg] of every body of ``plant`` but the world and the chassis
+    (``ground``): the corner's linkage, carrier and wheel."""
     ground = plant.GetBodyByName(GROUND)
     total = 0.0
     for i in range(1, plant.num_bodies()):
@@ -556,8 +588,10 @@ def RunQuarterCar(rig, duration, dz0=0.0, progress=None, drift_limit_m=1e-3, whe
     t, columns, states = _signals(rig, simulator)
     meta = run_metadata(rig.spec.name, data_file=rig.spec.source_file,
                         parameters={"duration_s": duration, "dz0_m": dz0,
-                                    "corner_mass_kg": rig.sprung_mass_kg,
-                                    "rig_file": rig.rig.source_file,
+                                    "corner_load_kg": rig.rig.corner_mass,
+                                    "sprung_mass_kg": rig.sprung_mass_kg,
+                                    "tyre_stiffness_N_per_m": rig.tyre.k,
+                                    "tyre_damping_Ns_per_m": rig.tyre.c,
                                     "chassis_fixed": rig.chassis_fixed,
                                     "speed_mps": rig.speed_mps,
                                     "spring_preload_N": -rig.spring_tension_N,
@@ -591,7 +625,7 @@ def _signals(rig, simulator):
     body = plant.GetBodyByName(rig.tyre.body)
     ground = plant.GetBodyByName(GROUND)
     s = rig.spring()
-    dampers = [d for d in rig.springs if d.damping > 0]
+    dampers = [d for d in rig.springs if d.damping_N_s_per_m > 0]
     cols = {k: np.zeros(t.size) for k in LOG_COLUMNS}
     plant.SetPositions(ctx, rig.q0)
     z_b0 = plant.EvalBodyPoseInWorld(ctx, ground).translation()[2]
@@ -608,9 +642,10 @@ def _signals(rig, simulator):
         cols["body_vz_mps"][i] = vb
         cols["wheel_z_m"][i] = zw
         cols["wheel_travel_m"][i] = zw - zb
-        cols["spring_force_N"][i] = -(s.stiffness * (L - s.free_length) + s.damping * (dL @ v))
-        cols["damper_force_N"][i] = -sum(d.damping * (_line(plant, ctx, d)[2] @ v)
-                                         for d in dampers if d.stiffness == 0)
+        cols["spring_force_N"][i] = -(s.stiffness_N_per_m * (L - s.free_length_m)
+                                      + s.damping_N_s_per_m * (dL @ v))
+        cols["damper_force_N"][i] = -sum(d.damping_N_s_per_m * (_line(plant, ctx, d)[2] @ v)
+                                         for d in dampers if not d.is_spring)
         cols["road_z_m"][i] = zr
         cols["constraint_drift_m"][i] = _max_drift(rig, ctx)
         cols["energy_J"][i] = rig_energy(rig, ctx, zr)
@@ -669,7 +704,7 @@ def QuarterCarModalAnalysis(rig):
     M = B.T @ plant.CalcMassMatrix(ctx) @ B
     s = rig.spring()
     MR, dMR = spring_motion_ratio(rig.spec, s.name)
-    K_w = float(wheel_rate(s.stiffness, MR, rig.spring_tension_N, dMR))
+    K_w = float(wheel_rate(s.stiffness_N_per_m, MR, rig.spring_tension_N, dMR))
     K = np.array([[K_w, -K_w], [-K_w, K_w + rig.tyre.k]])
     w2 = np.sort(np.real(np.linalg.eigvals(np.linalg.solve(M, K))))
     return QuarterCarModes(np.sqrt(w2) / (2 * np.pi), M, K, K_w, MR, dMR)

@@ -42,11 +42,14 @@ def lock_drivers(model):
                    q_index=model.rack_q_index)]
 
 
-def MakeClosure(model, drivers=()):
-    """A LoopClosure on ``model``'s context with ``drivers`` followed by the
-    steering lock; a model with quaternion floating bodies (the SDFormat
-    route) renormalises them after each Newton step."""
-    args = (model.plant, model.context, model.balls, list(drivers) + lock_drivers(model), GROUND)
+def MakeClosure(model, drivers=(), context=None):
+    """A LoopClosure of ``model`` with ``drivers`` followed by the steering
+    lock, on ``context`` (default: a new Context of its own, so analyses on
+    one model never share one); a model with quaternion floating bodies (the
+    SDFormat route) renormalises them after each Newton step."""
+    if context is None:
+        context = model.CreateContext()
+    args = (model.plant, context, model.balls, list(drivers) + lock_drivers(model), GROUND)
     slices = getattr(model, "quaternion_slices", ())
     if slices:
         return _QuaternionLoopClosure(*args, quaternions=slices)
@@ -54,19 +57,24 @@ def MakeClosure(model, drivers=()):
 
 
 def AssembleModel(model, options=SolveOptions()):
-    """Assemble the design pose of ``model`` once (per ``options``); returns
-    (q, AssemblyReport).  Raises AssemblyError naming the file if the links
-    leave a mobility other than the file declares."""
+    """Assemble the design pose of ``model``; returns (q, AssemblyReport).
+    Solved once per distinct ``options`` (compared by value, under the
+    model's lock) and remembered in the model's memo.  Raises AssemblyError
+    naming the file if the links leave a mobility other than the file
+    declares."""
     key = dataclasses.astuple(options)
-    cached = getattr(model, "_assembled", None)
-    if cached is None or cached[0] != key:
-        q, report = AssembleDesign(MakeClosure(model), model.q_design, model.n_locked, options)
-        if report.mobility != model.spec.mobility:
-            raise AssemblyError(
-                f"{model.spec.source_file}: field 'mobility': the links leave "
-                f"{report.mobility} degree(s) of freedom (constraint rank "
-                f"{report.constraint_rank} of {model.plant.num_velocities()} velocities, "
-                f"{model.n_locked} locked) but the file declares {model.spec.mobility}")
-        model._assembled = cached = (key, (q, report))
-    q, report = cached[1]
+    with model._assembly_lock:
+        if key not in model._assemblies:
+            q, report = AssembleDesign(MakeClosure(model), model.q_design, model.n_locked,
+                                       options)
+            if report.mobility != model.spec.mobility:
+                raise AssemblyError(
+                    f"{model.spec.source_file}: field 'mobility': the links leave "
+                    f"{report.mobility} degree(s) of freedom (constraint rank "
+                    f"{report.constraint_rank} of {model.plant.num_velocities()} velocities, "
+                    f"{model.n_locked} locked) but the file declares {model.spec.mobility}")
+            q = np.array(q, float)
+            q.flags.writeable = False
+            model._assemblies[key] = (q, report)
+        q, report = model._assemblies[key]
     return q.copy(), report

@@ -874,8 +874,13 @@ def _column_view(c):
                        for w in spec.guided.wheels)
         view = dataclasses.replace(spec, hardpoints=c.hp,
                                    guided=dataclasses.replace(spec.guided, wheels=wheels))
-        springs = SimpleNamespace(springs=[(name, "ground", anchor, None, None, kind)
-                                           for name, kind, anchor, _ in c.springs])
+        from drake_susp.core.elements import SpringDamper
+        elements = {f.name: f for f in spec.force_elements}
+        springs = SimpleNamespace(springs=[
+            SpringDamper(name, "ground", anchor, None, None,
+                         stiffness_N_per_m=elements[name].stiffness,
+                         damping_N_s_per_m=elements[name].damping, role=elements[name].type)
+            for name, _, anchor, _ in c.springs])
         hit = c.__dict__["_view"] = (c.hp, c.radius, view, springs)
     return hit[2], hit[3]
 
@@ -990,7 +995,7 @@ def design_pose(model, options):
     q0, report = AssembleModel(model, options)
     hit = _DESIGN_POSES.get(id(model))
     if hit is None or hit[0] is not model or not np.array_equal(hit[1], q0):
-        plant, ctx = model.plant, model.context
+        plant, ctx = model.plant, model.CreateContext()
         plant.SetPositions(ctx, q0)
         X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
         if len(_DESIGN_POSES) > 64:

@@ -31,6 +31,7 @@ per kN*m).  Loads in ISO 8855 axes (x forward, y left, z up).
 
 from dataclasses import dataclass, field
 
+import dataclasses
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.plant import MultibodyPlant
@@ -128,10 +129,11 @@ class CompliancePlant:
         freed, balls = _ReleaseJoints(topo, spec, bushings)
         plant = MultibodyPlant(0.0)
         if not preload:
-            for s in topo.springs:
-                s.free_length = _SpringLength(s, topo, X_ref)
-            for t in topo.top_mount_springs:
-                t.X_GF = X_ref[t.strut]
+            # unstressed at the reference pose (the elements are immutable: copies)
+            topo.springs = [dataclasses.replace(s, free_length_m=_SpringLength(s, topo, X_ref))
+                            for s in topo.springs]
+            topo.top_mount_springs = [dataclasses.replace(t, X_AF=X_ref[t.body_B])
+                                      for t in topo.top_mount_springs]
         bodies = AddSuspension(plant, topo)
         self.bushings = [self._AddBushing(plant, bodies, b, X_ref, topo) for b in bushings]
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])

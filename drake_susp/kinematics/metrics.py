@@ -33,6 +33,7 @@ than raising.
 """
 
 import numpy as np
+from pydrake.math import RollPitchYaw
 
 from drake_susp.core.errors import UsageError
 
@@ -70,6 +71,7 @@ __all__ = [
     # rotations
     "rotation_from_rpy",
     "rpy_from_rotation",
+    "rpy_rates",
     # rates, frequencies, anti-geometry
     "wheel_rate",
     "ride_rate",
@@ -592,25 +594,14 @@ def roll_centre_height_symmetric(track, y_ic, z_ic):
 # rotations
 # --------------------------------------------------------------------------
 def rotation_from_rpy(phi_x, phi_y, phi_z):
-    """``R = Rz(phi_z) @ Ry(phi_y) @ Rx(phi_x)`` [angles in rad].
-
-    Same convention as Drake's ``RollPitchYaw`` (roll about X, pitch about Y,
-    yaw about Z, applied in that order about the *fixed* axes).  Returns
-    ``(3, 3)`` or ``(N, 3, 3)``.
+    """``R = Rz(phi_z) @ Ry(phi_y) @ Rx(phi_x)`` [angles in rad], by Drake's
+    ``RollPitchYaw`` (roll about X, pitch about Y, yaw about Z, applied in
+    that order about the *fixed* axes).  Returns ``(3, 3)`` or ``(N, 3, 3)``.
     """
     x, y, z = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (phi_x, phi_y, phi_z)))
-    cx, sx, cy, sy, cz, sz = np.cos(x), np.sin(x), np.cos(y), np.sin(y), np.cos(z), np.sin(z)
-    R = np.empty(x.shape + (3, 3))
-    R[..., 0, 0] = cz * cy
-    R[..., 0, 1] = cz * sy * sx - sz * cx
-    R[..., 0, 2] = cz * sy * cx + sz * sx
-    R[..., 1, 0] = sz * cy
-    R[..., 1, 1] = sz * sy * sx + cz * cx
-    R[..., 1, 2] = sz * sy * cx - cz * sx
-    R[..., 2, 0] = -sy
-    R[..., 2, 1] = cy * sx
-    R[..., 2, 2] = cy * cx
-    return R
+    R = np.array([RollPitchYaw(*rpy).ToRotationMatrix().matrix()
+                  for rpy in zip(x.ravel(), y.ravel(), z.ravel())])
+    return R.reshape(x.shape + (3, 3))
 
 
 def rpy_from_rotation(R, gimbal_tol=1e-9):
@@ -620,6 +611,14 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     ``phi_x, phi_z`` in (-pi, pi], ``phi_y`` in [-pi/2, pi/2].  At gimbal
     lock (``|cos phi_y| <= gimbal_tol``) ``phi_x`` is set to 0 and the whole
     rotation about the (then coincident) X/Z axes is put into ``phi_z``.
+
+    Hand-written (vectorised) on purpose, measured on this machine: Drake's
+    ``RollPitchYaw(RotationMatrix(R))`` costs 6.4 us per matrix in a Python
+    loop (9.9 us with the rates of :func:`rpy_rates`) against about 0.1 us
+    here, which made axle sweeps 15 % slower (0.074 -> 0.086 ms per point);
+    ``scipy.spatial.transform.Rotation`` is vectorised but importing
+    scipy.spatial costs 0.2-0.45 s of start-up.  Both libraries are the
+    tests' reference for these functions.
     """
     R = _num(R)
     if R.shape[-2:] != (3, 3) or R.ndim not in (2, 3):
@@ -635,6 +634,20 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     phi_z = np.where(lock, atan2(-R[..., 0, 1], R[..., 1, 1]),
                      atan2(R[..., 1, 0], R[..., 0, 0]))
     return _scalar_out(phi_x), _scalar_out(phi_y), _scalar_out(phi_z)
+
+
+def rpy_rates(phi_y, phi_z, omega):
+    """d(phi_X, phi_Y, phi_Z)/dt [rad/s] (or per unit parameter) from the
+    world angular velocity ``omega`` (N, 3) [rad/s], for R = Rz Ry Rx at
+    pitch ``phi_y`` and yaw ``phi_z`` (N,) [rad] (what Drake's
+    ``RollPitchYaw.CalcRpyDtFromAngularVelocityInParent`` computes;
+    vectorised for the reason given in :func:`rpy_from_rotation`)."""
+    cz, sz, cp, sp = np.cos(phi_z), np.sin(phi_z), np.cos(phi_y), np.sin(phi_y)
+    wx, wy, wz = omega[:, 0], omega[:, 1], omega[:, 2]
+    rd = (cz * wx + sz * wy) / cp
+    pd = -sz * wx + cz * wy
+    yd = wz + sp * rd
+    return np.column_stack([rd, pd, yd])
 
 
 # --------------------------------------------------------------------------

@@ -192,17 +192,18 @@ def _supports(model, s, lc):
     spec = model.spec
     ig = s.ig
     out = []
-    for item in lc["support"] or [{"name": n} for n, *_ in model.springs
-                                  if _is_spring(spec, n)]:
+    for item in lc["support"] or [{"name": sp.name} for sp in model.springs
+                                  if _is_spring(spec, sp.name)]:
         if "chassis" in item:
             out.append({"name": item["name"], "body": ig,
                         "p_B": item["guided"] - spec.guided.origin,
                         "anchor": np.asarray(item["chassis"], float), "line": None})
             continue
-        k = next(i for i, sp in enumerate(model.springs) if sp[0] == item["name"])
-        name, bA, pA, bB, pB, kind = model.springs[k]
-        out.append({"name": name, "body": s.table.index(bB), "p_B": np.asarray(pB, float),
-                    "anchor": np.asarray(pA, float), "line": k})
+        k = next(i for i, sp in enumerate(model.springs) if sp.name == item["name"])
+        sp = model.springs[k]
+        out.append({"name": sp.name, "body": s.table.index(sp.body_B),
+                    "p_B": np.asarray(sp.p_BQ, float), "anchor": np.asarray(sp.p_AP, float),
+                    "line": k})
     return out
 
 

@@ -45,7 +45,7 @@ def _energies(model, q, v, points, dampers=True):
     springs) [J], W_nc [W] (dampers, -c l'^2, and roll-pitch-yaw bushings,
     torque . angular velocity: Fallah's W_C0), and the vertical velocity
     [m/s] of the guided body's material points ``points`` (N, nw, 3)."""
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     table = wr.BodyTable.of(plant)
     lines, bushings = wr.line_forces(plant), wr.bushing_wrenches(plant)
     bodies = wr.sample_bodies(plant)

@@ -149,8 +149,8 @@ class LoadSolver:
             raise UsageError(f"drive '{drive}' is not one of {', '.join(DRIVES)}")
         self.model, self.drive, self.options = model, drive, options
         plant = self.plant = model.plant
-        self.ctx = model.context
-        self.closure = MakeClosure(model)
+        self.ctx = model.CreateContext()          # this analysis's own context
+        self.closure = MakeClosure(model, context=self.ctx)
         self.table = wr.BodyTable.of(plant)
         self.bodies = wr.sample_bodies(plant)
         self.lines = wr.line_forces(plant)
@@ -300,7 +300,7 @@ class LoadSolver:
         return W, elements
 
     def _line_name(self, k):
-        return self.model.springs[k][0] if k < len(self.model.springs) else f"line_{k}"
+        return self.model.springs[k].name if k < len(self.model.springs) else f"line_{k}"
 
     def _bushing_name(self, e):
         name = e.frameA().name()

@@ -20,7 +20,7 @@ __all__ = ["VehicleData", "BushingSpec", "ALIGNMENT_KEYS", "VEHICLE_KEYS", "BUSH
 #: toe-in positive).
 ALIGNMENT_KEYS = ("static_camber_deg", "static_toe_deg")
 VEHICLE_KEYS = {"axle", "wheelbase", "cg_height", "brake_front_share", "drive_front_share",
-                "brakes", "drive", "tyre_vertical_stiffness"}
+                "brakes", "drive", "tyre_vertical_stiffness", "tyre_vertical_damping"}
 BUSHING_KEYS = {"name", "link", "point", "frame", "translational_stiffness",
                 "rotational_stiffness"}
 _REACTION = ("outboard", "inboard")
@@ -36,7 +36,8 @@ class VehicleData:
     reacted by the carrier: hub brakes, hub motors, a solid axle) or
     'inboard' (torque reacted by the chassis: inboard brakes, a
     chassis-mounted differential with half shafts); ``tyre_vertical_stiffness``
-    [N/m] or None."""
+    [N/m] (the K&C ride rate and the dynamic rigs) and
+    ``tyre_vertical_damping`` [N*s/m] (the dynamic rigs), or None."""
     axle: str
     wheelbase: float
     cg_height: float
@@ -45,6 +46,7 @@ class VehicleData:
     brakes: str = "outboard"
     drive: str = "inboard"
     tyre_vertical_stiffness: float = None
+    tyre_vertical_damping: float = None
 
     def share(self, case):
         """This axle's share of the 'braking' or 'drive' force."""
@@ -88,8 +90,10 @@ def parse_alignment(p, w, where, sigma):
         return None
     if "spin_axis" in w:
         p.fail(f"{where}.{given[0]}", "give either spin_axis or the static camber/toe angles")
-    camber = p.number(w.get("static_camber_deg", 0.0), f"{where}.static_camber_deg")
-    toe = p.number(w.get("static_toe_deg", 0.0), f"{where}.static_toe_deg")
+    camber = p.number(w.get("static_camber_deg", 0.0), f"{where}.static_camber_deg", "angle",
+                      np.pi / 180) * 180 / np.pi
+    toe = p.number(w.get("static_toe_deg", 0.0), f"{where}.static_toe_deg", "angle",
+                   np.pi / 180) * 180 / np.pi
     if abs(camber) >= 45 or abs(toe) >= 45:
         p.fail(f"{where}.{given[0]}", "static camber and toe must be below 45 deg")
     return spin_axis_from_alignment(np.radians(camber), np.radians(toe), sigma)
@@ -97,16 +101,19 @@ def parse_alignment(p, w, where, sigma):
 
 def parse_vehicle(p, raw):
     """The optional ``vehicle`` block -> :class:`VehicleData` or None.
-    Lengths in the file's unit, stiffness in N/(length unit)."""
+    Lengths in the file's unit, stiffness in N/(length unit), damping in
+    N*s/(length unit)."""
     v = raw.get("vehicle")
     if v is None:
         return None
     p.check_keys(v, VEHICLE_KEYS, "vehicle")
-    axle = p.text(p.require(v, "axle", "vehicle"), "vehicle.axle")
+    axle = p.text(p.require(v, "axle", "vehicle"), "vehicle.axle", choices=("front", "rear"))
     if axle not in ("front", "rear"):
         p.fail("vehicle.axle", f"'{axle}' is not 'front' or 'rear'")
-    L = p.number(p.require(v, "wheelbase", "vehicle"), "vehicle.wheelbase", positive=True)
-    h = p.number(p.require(v, "cg_height", "vehicle"), "vehicle.cg_height", positive=True)
+    L = p.number(p.require(v, "wheelbase", "vehicle"), "vehicle.wheelbase", "length", p.scale,
+                 positive=True)
+    h = p.number(p.require(v, "cg_height", "vehicle"), "vehicle.cg_height", "length", p.scale,
+                 positive=True)
     shares = {}
     for key, default in (("brake_front_share", None), ("drive_front_share", 0.0)):
         value = v.get(key, default)
@@ -118,15 +125,21 @@ def parse_vehicle(p, raw):
         shares[key] = value
     reaction = {}
     for key, default in (("brakes", "outboard"), ("drive", "inboard")):
-        value = v.get(key, default)
+        value = p.text(v.get(key, default), f"vehicle.{key}", choices=_REACTION)
         if value not in _REACTION:
             p.fail(f"vehicle.{key}", f"'{value}' is not one of {list(_REACTION)}")
         reaction[key] = value
     k_t = v.get("tyre_vertical_stiffness")
     if k_t is not None:
-        k_t = p.number(k_t, "vehicle.tyre_vertical_stiffness", positive=True) / p.scale
-    return VehicleData(axle, L * p.scale, h * p.scale, shares["brake_front_share"],
-                       shares["drive_front_share"], reaction["brakes"], reaction["drive"], k_t)
+        k_t = p.number(k_t, "vehicle.tyre_vertical_stiffness", "stiffness",
+                       p.unit_scale["stiffness"], positive=True)
+    c_t = v.get("tyre_vertical_damping")
+    if c_t is not None:
+        c_t = p.number(c_t, "vehicle.tyre_vertical_damping", "damping",
+                       p.unit_scale["damping"], nonnegative=True)
+    return VehicleData(axle, L, h, shares["brake_front_share"],
+                       shares["drive_front_share"], reaction["brakes"], reaction["drive"], k_t,
+                       c_t)
 
 
 def link_frame(link, points):
@@ -169,20 +182,21 @@ def parse_bushings(p, raw, links):
         if (link, point) in seen:
             p.fail(f"{where}.point", f"a second bushing at '{point}' of '{link}'")
         seen.add((link, point))
-        frame = b.get("frame", "link")
+        frame = p.text(b.get("frame", "link"), f"{where}.frame", choices=("link", "chassis"))
         if frame not in ("link", "chassis"):
             p.fail(f"{where}.frame", f"'{frame}' is not 'link' or 'chassis'")
         R = link_frame(l, p.points) if frame == "link" else np.eye(3)
+        k_unit, kr_unit = p.unit_scale["stiffness"], p.unit_scale["torsional_stiffness"]
         kt = p.vector(p.require(b, "translational_stiffness", where),
-                      f"{where}.translational_stiffness") / p.scale
+                      f"{where}.translational_stiffness", 3, "stiffness", k_unit) * k_unit
         kr = p.vector(p.require(b, "rotational_stiffness", where),
-                      f"{where}.rotational_stiffness") * p.scale
+                      f"{where}.rotational_stiffness", 3, "torsional_stiffness", kr_unit) * kr_unit
         for name, k in (("translational_stiffness", kt), ("rotational_stiffness", kr)):
             if np.any(k < 0):
                 p.fail(f"{where}.{name}", "stiffness must not be negative")
         if np.any(kt <= 0):
             p.fail(f"{where}.translational_stiffness", "must be positive on every axis "
                    "(a rigid direction is a large stiffness)")
-        name = str(b.get("name", f"{link}_{point}_bushing"))
+        name = p.text(b["name"], f"{where}.name") if "name" in b else f"{link}_{point}_bushing"
         out.append(BushingSpec(name, link, point, p.points[point].copy(), frame, R, kt, kr))
     return tuple(out)

@@ -2,6 +2,9 @@
 analyses measure.  Built from a data file (builder route) or loaded from the
 generated SDFormat file (parser route); both expose the same interface."""
 
+import threading
+from types import MappingProxyType
+
 import numpy as np
 from pydrake.multibody.tree import BodyIndex, JointIndex
 
@@ -15,36 +18,62 @@ __all__ = ["SuspensionModel", "MakeSuspensionModel"]
 
 class SuspensionModel:
     """A suspension plant ready for the kinematic analyses (its loop
-    closures and design pose: drake_susp.kinematics.assembly).
+    closures and design pose: drake_susp.kinematics.assembly); immutable
+    after construction (attributes cannot be rebound, arrays are read-only).
 
     Attributes: ``spec`` (SuspensionSpec, SI/ISO), ``plant`` (finalized
-    MultibodyPlant), ``context``, ``balls`` (loop closures), ``guided``
-    (guided-body name), ``q_design`` (the plant's design configuration
-    guess), ``springs`` (list of (name, body_A, p_AP, body_B, p_BQ, kind)),
-    ``carrier_points`` (name -> point in the guided-body frame [m]),
-    ``body_points`` (body -> name -> point in body frame [m], for drawing)."""
+    MultibodyPlant), ``balls`` (loop closures), ``guided`` (guided-body
+    name), ``q_design`` (the plant's design configuration guess),
+    ``springs`` (tuple of :class:`drake_susp.core.elements.SpringDamper`,
+    chassis end on the ground body), ``carrier_points`` (name -> point in
+    the guided-body frame [m]), ``body_points`` (body -> name -> point in
+    body frame [m], for drawing).
+
+    The model holds no Context: every analysis makes its own (through
+    :meth:`MakeClosure` or :meth:`CreateContext`), so analyses can be
+    interleaved and run from several threads on one model."""
 
     def __init__(self, spec, plant, balls, springs, body_points, q_design, route):
         self.spec = spec
         self.plant = plant
-        self.context = plant.CreateDefaultContext()
-        self.balls = [BallDef(b.name, b.link, b.body_A, np.asarray(b.p_AP, float), b.body_B,
-                              np.asarray(b.p_BQ, float)) for b in balls]
-        self.springs = springs
-        self.body_points = body_points
+        self.balls = tuple(BallDef(b.name, b.link, b.body_A, _frozen(b.p_AP), b.body_B,
+                                   _frozen(b.p_BQ)) for b in balls)
+        self.springs = tuple(springs)
+        self.body_points = MappingProxyType({
+            body: MappingProxyType({n: _frozen(p) for n, p in pts.items()})
+            for body, pts in body_points.items()})
         self.guided = spec.guided.name
-        self.carrier_points = body_points[self.guided]
-        self.q_design = np.asarray(q_design, float)
+        self.carrier_points = self.body_points[self.guided]
+        self.q_design = _frozen(q_design)
         self.route = route
         self.rack_index = self.rack_q_index = None
         if spec.steerable:
             rack = plant.GetJointByName("steering_rack_slider")
             self.rack_index, self.rack_q_index = rack.velocity_start(), rack.position_start()
-        self._assembled = None      # (options key, (q, report)) of kinematics.AssembleModel
+        # design assemblies by solver options (by value), filled on first use by
+        # drake_susp.kinematics.assembly.AssembleModel under the lock: derived
+        # data of this immutable model, not analysis state
+        self._assemblies = {}
+        self._assembly_lock = threading.Lock()
+        if type(self) is SuspensionModel:
+            self._freeze()
+
+    def _freeze(self):
+        object.__setattr__(self, "_is_frozen", True)
+
+    def __setattr__(self, name, value):
+        if getattr(self, "_is_frozen", False):
+            raise AttributeError(f"SuspensionModel is immutable (cannot set '{name}'); "
+                                 "build a new model instead")
+        object.__setattr__(self, name, value)
 
     @property
     def n_locked(self):
         return 0 if self.rack_index is None else 1
+
+    def CreateContext(self):
+        """A new default Context of the plant, owned by the caller."""
+        return self.plant.CreateDefaultContext()
 
     def structure(self):
         """Bodies, joints and constraints of the plant as a JSON-ready dict
@@ -73,8 +102,13 @@ def MakeSuspensionModel(model, time_step=1e-3):
     SuspensionModel on a discrete (SAP) plant with ball constraints."""
     spec = model if isinstance(model, SuspensionSpec) else load_suspension(model)
     plant, topology = MakeSuspensionPlant(spec, time_step=time_step)
-    springs = [(s.name, s.body_A, s.p_AP, s.body_B, s.p_BQ,
-                "spring" if s.stiffness > 0 else "damper") for s in topology.springs]
     body_points = {b.name: dict(b.points) for b in topology.bodies}
-    return SuspensionModel(spec, plant, topology.balls, springs, body_points,
+    return SuspensionModel(spec, plant, topology.balls, topology.springs, body_points,
                            np.zeros(plant.num_positions()), "builder")
+
+
+def _frozen(a):
+    """A read-only float copy of ``a``."""
+    a = np.array(a, float)
+    a.flags.writeable = False
+    return a

@@ -113,5 +113,7 @@ def test_vehicle_file_drake_rejects_is_exit_2_naming_the_file(tmp_path):
                         "--no-ride"], capture_output=True, text=True)
     assert r.returncode == 2, r.stderr
     assert r.stderr.startswith(f"drake-susp: error: {path}: ")
-    assert "PhysicallyValid" in r.stderr and "Traceback" not in r.stderr
+    # the loader's inertia check (branch loader) now refuses it before Drake does
+    assert ("PhysicallyValid" in r.stderr or "not those of a rigid body" in r.stderr) \
+        and "Traceback" not in r.stderr
     assert r.stderr.count("\n") == 1

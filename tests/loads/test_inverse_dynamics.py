@@ -30,7 +30,7 @@ def _body_wrench_sum(model, motion, res, n):
     """Sum over every force on each body, about its COM (independent of the
     solver's bookkeeping): joint/ball reactions on both sides, gravity, the
     spring-dampers (own formula), bushings (Drake), the road force."""
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     world = plant.world_frame()
     v = motion.v[n]
     plant.SetPositions(ctx, motion.q[n])
@@ -117,7 +117,7 @@ def test_free_joint_directions_carry_nothing(loaded):
     """A joint's reaction does no work on its own motion; a locked joint's
     axial reaction is the locking multiplier."""
     model, motion, res = loaded
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     scale = _scale(res)
     for n in (3, 30):
         plant.SetPositions(ctx, motion.q[n])
@@ -138,7 +138,7 @@ def test_free_joint_directions_carry_nothing(loaded):
 
 def test_chassis_balances_external_load_and_inertia(loaded):
     model, motion, res = loaded
-    plant, ctx = model.plant, model.context
+    plant, ctx = model.plant, model.CreateContext()
     g = np.asarray(plant.gravity_field().gravity_vector())
     world = plant.world_frame()
     for n in (5, 25, 50):
@@ -178,7 +178,7 @@ def test_constraint_jacobian_matches_the_kinematic_closure(loaded):
     from drake_susp.loads.inverse_dynamics import LoadSolver
     from drake_susp.loads import wrenches as wr
     s = LoadSolver(model)
-    kin, J = wr.SampleKinematics.gather(model.plant, model.context, s.bodies, motion.q[:3],
+    kin, J = wr.SampleKinematics.gather(model.plant, model.CreateContext(), s.bodies, motion.q[:3],
                                         motion.v[:3], motion.vdot[:3])
     Jc = s.constraint_jacobian(kin, J)
     for n in range(3):
@@ -247,7 +247,7 @@ def test_singular_square_system_is_refused_with_names():
     s = LoadSolver(model)
     q0, _ = AssembleModel(model)
     zeros = np.zeros((1, s.nv))
-    kin, J = wr.SampleKinematics.gather(model.plant, model.context, s.bodies, q0[None], zeros,
+    kin, J = wr.SampleKinematics.gather(model.plant, model.CreateContext(), s.bodies, q0[None], zeros,
                                         zeros)
     A = np.concatenate([s.drive_matrix(J[:, s.ig], kin.p[:, s.ig], s.drive_points(kin)),
                         np.transpose(s.constraint_jacobian(kin, J), (0, 2, 1))], axis=2)

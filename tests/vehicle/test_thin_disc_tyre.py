@@ -57,15 +57,15 @@ def test_geometric_stiffness_of_the_thin_disc(fig1, coord, wheel, camber):
     vp = fig1.vehicle
     v = vp.params.values
     k = v["cgz"]
-    spring = next(s for s in vp.layout.springs if s.kind == "tyre" and s.wheel == wheel)
+    spring = next(s for s in vp.layout.springs if s.role == "tyre" and s.wheel == wheel)
     F0 = -vp.preloads[spring.name]
     assert F0 > 1000.0                                     # the static load
     ctx = vp.plant.CreateDefaultContext()
     i = vp.q_index[list(vp.coordinates).index(coord)]
-    Jz = point_jacobian(vp, ctx, spring.body_b, spring.p_b)[2, i]
+    Jz = point_jacobian(vp, ctx, spring.body_B, spring.p_BQ)[2, i]
     K_fd = _fd_stiffness(vp, coord)
     geometric = K_fd - k * Jz**2
-    expected = -F0 * spring.radius if camber else 0.0
+    expected = -F0 * spring.radius_m if camber else 0.0
     assert geometric == pytest.approx(expected, abs=1e-5 * k * Jz**2)
     # the AutoDiff route the linearisation takes gives the same tyre stiffness
     assert _autodiff_tyre_stiffness(vp)[i, i] == pytest.approx(K_fd, rel=1e-6)
@@ -85,3 +85,14 @@ def test_contact_point_geometry():
     assert np.allclose(c.p_WC, [0.0, 0.3 * np.tan(g), 0.0])
     assert c.loaded_radius_m == pytest.approx(0.3 / np.cos(g))
     assert c.deflection_m == pytest.approx(R - 0.3 / np.cos(g))
+
+
+def test_floating_tyre_rotation_is_drakes_quaternion_rotation():
+    """The floating-body tyre's rotation from the state's quaternion is
+    Drake's (normalised) for a non-unit quaternion."""
+    from pydrake.common.eigen_geometry import Quaternion
+    from pydrake.math import RotationMatrix
+    from drake_susp.vehicle.tyre import _rotation_from_quaternion
+    q = np.array([0.9, -0.2, 0.35, 0.1]) * 1.3
+    R = RotationMatrix(Quaternion(q / np.linalg.norm(q))).matrix()
+    np.testing.assert_allclose(_rotation_from_quaternion(q), R, rtol=0, atol=1e-15)
