@@ -52,6 +52,9 @@ DRAKE_CHECK_EVERY = 50
 _NODES = 11
 _NODE_MIN_POINTS = 40
 _MAX_NEWTON = 10
+#: The nodes on [-1, 1] and the inverse of their Chebyshev Vandermonde matrix.
+_CHEB_X = -np.cos(np.pi * np.arange(_NODES) / (_NODES - 1))
+_CHEB_VINV = np.linalg.inv(np.polynomial.chebyshev.chebvander(_CHEB_X, _NODES - 1))
 _DEG = 180.0 / np.pi
 
 
@@ -95,8 +98,20 @@ def _dot(a, b, axis=-1):
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
+def _rowdot(a, b):
+    """Row-wise dot products of two (N, k) arrays."""
+    return np.einsum("ij,ij->i", a, b)
+
+
 def _norm(a, axis=-1):
     return np.sqrt(_dot(a, a, axis))
+
+
+#: v @ _SKEW is [v]x, row-major flattened (entries 0, +-v_i: exact).
+_SKEW = np.zeros((3, 9))
+_SKEW[0, 7], _SKEW[0, 5] = 1.0, -1.0
+_SKEW[1, 2], _SKEW[1, 6] = 1.0, -1.0
+_SKEW[2, 3], _SKEW[2, 1] = 1.0, -1.0
 
 
 def _exp_left(dth, R):
@@ -111,9 +126,7 @@ def _exp_left(dth, R):
         th = np.sqrt(np.where(small, 1.0, th2))
         a = np.where(small, 1.0 - th2 / 6.0, np.sin(th) / th)
         b = np.where(small, 0.5 - th2 / 24.0, (1.0 - np.cos(th)) / (th * th))
-    x, y, z = dth[:, 0], dth[:, 1], dth[:, 2]
-    zero = np.zeros_like(x)
-    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=1).reshape(-1, 3, 3)
+    K = (dth @ _SKEW).reshape(-1, 3, 3)                  # [dth]x, exactly
     KR = K @ R
     return R + a[:, None, None] * KR + b[:, None, None] * (K @ KR)
 
@@ -202,6 +215,7 @@ class MinimalClosure:
         self.C = np.ascontiguousarray(np.array(C).T)     # (3, m) carrier ends, carrier frame
         self.l = np.array(l)
         self.steer = np.array(steer, bool)
+        self.steer_rows = [int(i) for i in np.flatnonzero(self.steer)]
         self.rack = spec.rack_direction
         self.m = len(l)
         self.sc = None
@@ -345,7 +359,11 @@ class MinimalClosure:
         if jacobian:
             dh = d / n[:, None, :]
             J[:, :m, :3] = dh.transpose(0, 2, 1)
-            J[:, :m, 3:] = _cross(RCc, dh, axis=1).transpose(0, 2, 1)
+            a0, a1, a2 = RCc[:, 0], RCc[:, 1], RCc[:, 2]       # RCc x dh, row by row
+            b0, b1, b2 = dh[:, 0], dh[:, 1], dh[:, 2]
+            J[:, :m, 3] = a1 * b2 - a2 * b1
+            J[:, :m, 4] = a2 * b0 - a0 * b2
+            J[:, :m, 5] = a0 * b1 - a1 * b0
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
@@ -405,8 +423,7 @@ class MinimalClosure:
         # which converges the (linear) imaginary part too
         extra = 1 if np.iscomplexobj(F) else 0
         while True:
-            err = np.abs(F.real).max(axis=1)
-            done = err.max() < tol or it == max_iter
+            done = _absmax(F) < tol or it == max_iter
             if done and extra and it < max_iter:
                 extra, done = 0, False
             if Jinv is None or not done:
@@ -415,9 +432,8 @@ class MinimalClosure:
                 except np.linalg.LinAlgError:
                     return p, R, F, J, None, np.zeros(len(p), bool), it
             if done:
-                ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
-                return p, R, F, J, Jinv, ok, it
-            dx = -(Jinv @ F[:, :, None])[:, :, 0]
+                return p, R, F, J, Jinv, _converged(F, tol), it
+            dx = -_matvec(Jinv, F)
             p = p + dx[:, :3]
             R = _exp_left(dx[:, 3:], R)
             it += 1
@@ -501,33 +517,45 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     RR0 = R0[None] if R0.ndim == 2 else R0
     V = len(P0)
     nd = len(closure.drivers)
-    if base is None:
-        F, _ = closure.take(np.arange(V)).evaluate(P0, RR0, np.zeros((V, nd)), False)
-        base = F[:, closure.n_closure:]
-        base = base if np.iscomplexobj(P0) else base.real
-    base = np.broadcast_to(base, (V, nd)) + 0 * P0[:, :1]   # carry a complex dtype
-    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
     real = not np.iscomplexobj(P0)
-    taylor = _taylor(closure, P0, RR0, base, targets_of)
+    # the design-pose predictor is a constant of (closure, design pose): kept
+    # on the closure for a plain real sweep (the plant's sweeps of one model)
+    key = (P0.tobytes(), RR0.tobytes()) if base is None and real and not closure.stacked \
+        else None
+    cache = closure.__dict__.setdefault("_predictors", {}) if key else {}
+    if key in cache:
+        base, taylor = cache[key]
+    else:
+        if base is None:
+            F, _ = closure.take(np.arange(V)).evaluate(P0, RR0, np.zeros((V, nd)), False)
+            base = F[:, closure.n_closure:]
+            base = base if not real else base.real
+        base = np.broadcast_to(base, (V, nd)) + 0 * P0[:, :1]   # carry a complex dtype
+        taylor = _taylor(closure, P0, RR0, base,
+                         lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :])
+        if key:
+            if len(cache) > 8:
+                cache.clear()
+            cache[key] = base, taylor
+    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
     p_guess = None
-    vidx = np.repeat(np.arange(V), N)
-    x_all = np.tile(s, V)
+    vidx = np.zeros(N, int) if V == 1 else np.repeat(np.arange(V), N)
+    x_all = s.copy() if V == 1 else np.tile(s, V)
     if N >= _NODE_MIN_POINTS and real:
         lo, hi = min(s.min(), 0.0), max(s.max(), 0.0)
-        k = np.arange(_NODES)
-        nodes = 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * k / (_NODES - 1))
-        vn, xn = np.repeat(np.arange(V), _NODES), np.tile(nodes, V)
+        nodes = 0.5 * (lo + hi) + 0.5 * (hi - lo) * _CHEB_X
+        vn, xn = (np.zeros(_NODES, int), nodes) if V == 1 else \
+            (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
                                                            targets_of(xn, vn), tol)
         if np.all(ok):
-            # Chebyshev interpolation of (p, R) and of J^-1 through the nodes.
-            x = (2 * nodes - (lo + hi)) / (hi - lo)
-            Vm = np.polynomial.chebyshev.chebvander(x, _NODES - 1)
+            # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
+            # T_k at the points times the inverse of the nodes' (constant)
+            # Vandermonde matrix
             Y = np.concatenate([pn, Rn.reshape(-1, 9), Jn.reshape(-1, 36)], axis=1)
             Y = Y.reshape(V, _NODES, 48).transpose(1, 0, 2).reshape(_NODES, V * 48)
-            coef = np.linalg.solve(Vm, Y)
-            Vs = np.polynomial.chebyshev.chebvander((2 * s - (lo + hi)) / (hi - lo), _NODES - 1)
-            Y = (Vs @ coef).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
+            Vs = _chebvander((2 * s - (lo + hi)) / (hi - lo))
+            Y = ((Vs @ _CHEB_VINV) @ Y).reshape(N, V, 48).transpose(1, 0, 2).reshape(V * N, 48)
             p_guess, R_guess = Y[:, :3], _orthonormal(Y[:, 3:12].reshape(-1, 3, 3))
             Jinv_guess = Y[:, 12:].reshape(-1, 6, 6)
     cl = closure.take(vidx)
@@ -540,11 +568,24 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
                                                  targets_of(x_all, vidx), tol, Jinv_guess)
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
-    tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)))
+    tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)), range(closure.n_closure, 6))
     rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
-    residual = np.max(np.abs(F[:, :closure.n_closure].real), axis=1)
+    residual = _rowmax_abs(F[:, :closure.n_closure])
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
                         vidx, N)
+
+
+def _chebvander(x):
+    """T_0..T_10 at x (N,) as (N, 11), by the three-term recurrence (what
+    numpy's chebvander computes, with less overhead)."""
+    V = np.empty((_NODES, len(x)))
+    V[0] = 1.0
+    V[1] = x
+    x2 = 2.0 * x
+    for k in range(2, _NODES):
+        np.multiply(x2, V[k - 1], out=V[k])
+        V[k] -= V[k - 2]
+    return V.T
 
 
 def _taylor(closure, P0, R0, base, targets_of, eps=1e-3):
@@ -577,15 +618,13 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     falls back to exact inverses where the approximation is poor."""
     F, J = closure.evaluate(p, R, targets)
     # quality of the interpolated inverse, sampled (it varies smoothly)
-    k = np.r_[0:len(J):7, len(J) - 1]
+    k = np.append(np.arange(0, len(J), 7), len(J) - 1)
     if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
         return closure.newton(p, R, targets, tol, max_iter, exact=True)
     it = 0
     while True:
-        err = np.abs(F.real).max(axis=1)
-        if err.max() < tol or it == max_iter:
-            ok = (err < tol) & np.all(np.isfinite(F.real), axis=1)
-            return p, R, F, J, Jinv, ok, it
+        if _absmax(F) < tol or it == max_iter:
+            return p, R, F, J, Jinv, _converged(F, tol), it
         dx = -lsolve(J, Jinv, F)
         p = p + dx[:, :3]
         R = _exp_left(dx[:, 3:], R)
@@ -593,18 +632,59 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
         F, J = closure.evaluate(p, R, targets)
 
 
-def lsolve(J, Jinv, b):
+def lsolve(J, Jinv, b, cols=None):
     """Solve J x = b (b (N,6)) with an approximate inverse of J (the
     inverse of a Jacobian a small step away, or one interpolated from the
-    predictor nodes), refined once: the error |I - Jinv J| is squared."""
-    x = (Jinv @ b[:, :, None])[:, :, 0]
-    return x + (Jinv @ (b - (J @ x[:, :, None])[:, :, 0])[:, :, None])[:, :, 0]
+    predictor nodes), refined once: the error |I - Jinv J| is squared.
+    ``cols``: the only nonzero columns of b, if known (a cheaper first
+    product)."""
+    if cols is None:
+        x = _matvec(Jinv, b)
+    elif len(cols) == 1:
+        x = Jinv[:, :, cols[0]] * b[:, cols[0], None]
+    else:
+        x = np.einsum("nij,nj->ni", Jinv[:, :, cols], b[:, cols])
+    return x + _matvec(Jinv, b - _matvec(J, x))
+
+
+def _matvec(M, x):
+    """M x for stacks (N,6,6) and (N,6) (einsum: less overhead than matmul
+    on a stack of small matrices)."""
+    return np.einsum("nij,nj->ni", M, x)
+
+
+def _absmax(F):
+    """Largest |real part| of F (nan if any is nan)."""
+    return np.abs(F.real).max()
+
+
+def _rowmax_abs(F):
+    """Largest |real part| of each row of F (N, k), column by column (a
+    reduction over a short axis costs several times more)."""
+    A = np.abs(F.real)
+    m = A[:, 0].copy()
+    for k in range(1, A.shape[1]):
+        np.maximum(m, A[:, k], out=m)
+    return m
+
+
+def _converged(F, tol):
+    """Per point: every row of F below tol and finite."""
+    if _absmax(F) < tol:                     # all converged (a nan fails the test)
+        return np.ones(len(F), bool)
+    return (_rowmax_abs(F) < tol) & np.all(np.isfinite(F.real), axis=1)
 
 
 def _norm1(M):
-    """1-norm of each matrix of a stack."""
+    """1-norm of each matrix of a stack (column sums, written out)."""
     A = np.abs(M.real)
-    return (A[:, 0] + A[:, 1] + A[:, 2] + A[:, 3] + A[:, 4] + A[:, 5]).max(axis=1)
+    s = A[:, 0] + A[:, 1]
+    for k in range(2, 6):
+        s += A[:, k]
+    m = s[:, 0].copy()
+    for k in range(1, 6):
+        np.maximum(m, s[:, k], out=m)
+    return m
 
 
 # -- raw vectors for the K&C columns -----------------------------------------
@@ -637,7 +717,7 @@ def minimal_raw(sol):
     for name, kind, anchor, data in c.springs:
         length, row = spring_rows(sol, name)
         raw[f"len_{name}"] = length
-        raw[f"rate_{name}"] = np.sum(row * tg, axis=1)
+        raw[f"rate_{name}"] = _rowdot(row, tg)
     if spec.steerable and not gb.kingpin and spec.template == "independent":
         raw["omega_steer"], raw["vW_steer"] = _steer_twist(sol)
     return raw
@@ -692,30 +772,41 @@ def spring_rows(sol, name):
         g = c_s[:, None] * k
     else:
         _, row, R_WF, p_B = data
+        A, x, L, ur, uF, sb, cb2, cb, sa, ca = _rod_state(sol, row, R_WF)
+        # all in the rod's chassis frame F, rotated to world once at the end
+        x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
+        w = sb * x0 - cb * z0
+        r = np.stack([cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w], axis=1)  # S - A
+        u = r + _rotTv(R_WF, A - anchor)
+        length = _norm(u)
+        y = _cross(r, u) / length[:, None]                 # r x u_hat
+        m_y = ca * y[:, 1] + sa * y[:, 2]
+        yb = y[:, 0] / cb2
+        z = np.stack([m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb], axis=1)
+        g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[:, None]) / L[:, None])
+    cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
+    return cache[name]
+
+
+def _rod_state(sol, row, R_WF):
+    """An SS rod's chassis end A, carrier end x - p (rotated), length L,
+    unit axis ur, its components uF in the rod's chassis frame and the
+    universal angles' sines and cosines; once per rod and solution (the
+    springs and dampers on one rod share it)."""
+    cache = sol.__dict__.setdefault("_rods", {})
+    if row not in cache:
         c = sol.closure
         A = c.A[..., row]
-        x = _rotv(R, c.C[..., row])
-        d = x + p - A
+        x = _rotv(sol.R, c.C[..., row])
+        d = x + sol.p - A
         L = _norm(d)
         ur = d / L[:, None]
         uF = _rotTv(R_WF, ur)
         sb = uF[:, 0]
         cb2 = 1.0 - sb * sb
         cb = np.sqrt(cb2)
-        sa, ca = -uF[:, 1] / cb, uF[:, 2] / cb
-        x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
-        MpB = np.stack([cb * x0 + sb * z0, sa * sb * x0 + ca * y0 - sa * cb * z0,
-                        -ca * sb * x0 + sa * y0 + ca * cb * z0], axis=1)
-        r = _rotv_any(R_WF, MpB)                           # S - A
-        u = A + r - anchor
-        length = _norm(u)
-        y = _rotTv(R_WF, _cross(r, u / length[:, None]))   # (r x u_hat) in F
-        m_y = ca * y[:, 1] + sa * y[:, 2]
-        z = np.stack([m_y / cb, -uF[:, 2] * y[:, 0] / cb2, uF[:, 1] * y[:, 0] / cb2], axis=1)
-        z = _rotv_any(R_WF, z)
-        g = (z - ur * _dot(ur, z)[:, None]) / L[:, None]
-    cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
-    return cache[name]
+        cache[row] = A, x, L, ur, uF, sb, cb2, cb, -uF[:, 1] / cb, uF[:, 2] / cb
+    return cache[row]
 
 
 def _rx_ry(sa, ca, sb, cb):
@@ -732,11 +823,11 @@ def _steer_twist(sol):
     N = len(sol.s)
     b = np.zeros((N, 6), dtype=sol.p.dtype)
     # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
-    for i in np.flatnonzero(c.steer):
+    for i in c.steer_rows:
         d = _rotv(sol.R, c.C[..., i]) + sol.p - c.A[..., i]
         b[:, i] = _dot(d, c.rack) / _norm(d)
     Jinv = sol.Jinv
-    t = lsolve(sol.J, Jinv, b)
+    t = lsolve(sol.J, Jinv, b, c.steer_rows)
     spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
     if spring is not None:
         i = c.n_closure                                   # the travel row
@@ -748,7 +839,7 @@ def _steer_twist(sol):
             e = np.zeros((N, 6))
             e[:, i] = 1.0
             w = lsolve(sol.J, Jinv, e)
-        t = t - w * (np.sum(cvec * t, axis=1) / (1.0 + np.sum(cvec * w, axis=1)))[:, None]
+        t = t - w * (_rowdot(cvec, t) / (1.0 + _rowdot(cvec, w)))[:, None]
     v, omega = t[:, :3], t[:, 3:]
     wl = c.spec.guided.wheels[0]
     x = _rotv(sol.R, c.carrier[wl.center_point])
@@ -765,22 +856,33 @@ def minimal_columns(sol, params=None):
     c = sol.closure
     raw = minimal_raw(sol)
     spec = c.spec
-    from drake_susp.core.elements import SpringDamper
-    elements = {f.name: f for f in spec.force_elements}
-    springs = [SpringDamper(name, "ground", anchor, None, None,
-                            stiffness_N_per_m=elements[name].stiffness,
-                            damping_N_s_per_m=elements[name].damping, role=elements[name].type)
-               for name, _, anchor, _ in c.springs]
     ref = 0 if sol.variant is None else sol.variant * sol.n_points
     if spec.template == "rigid_axle":
         return ks._axle_columns(raw, spec.guided.wheels, c.mode, ref)
-    import dataclasses
-    wheels = tuple(dataclasses.replace(w, loaded_radius=c.radius[w.side])
-                   for w in spec.guided.wheels)
-    view = dataclasses.replace(spec, hardpoints=c.hp,
-                               guided=dataclasses.replace(spec.guided, wheels=wheels))
-    return ks._corner_columns(raw, view, SimpleNamespace(springs=springs), steer=False,
-                              params=params, ref=ref)
+    view, springs = _column_view(c)
+    return ks._corner_columns(raw, view, springs, steer=False, params=params, ref=ref)
+
+
+def _column_view(c):
+    """The spec as the closure sees it (its hardpoints and wheel radii) and
+    its springs in the plant route's form; once per closure."""
+    hit = c.__dict__.get("_view")
+    if hit is None or hit[0] is not c.hp or hit[1] is not c.radius:
+        import dataclasses
+        spec = c.spec
+        wheels = tuple(dataclasses.replace(w, loaded_radius=c.radius[w.side])
+                       for w in spec.guided.wheels)
+        view = dataclasses.replace(spec, hardpoints=c.hp,
+                                   guided=dataclasses.replace(spec.guided, wheels=wheels))
+        from drake_susp.core.elements import SpringDamper
+        elements = {f.name: f for f in spec.force_elements}
+        springs = SimpleNamespace(springs=[
+            SpringDamper(name, "ground", anchor, None, None,
+                         stiffness_N_per_m=elements[name].stiffness,
+                         damping_N_s_per_m=elements[name].damping, role=elements[name].type)
+            for name, _, anchor, _ in c.springs])
+        hit = c.__dict__["_view"] = (c.hp, c.radius, view, springs)
+    return hit[2], hit[3]
 
 
 # -- the plant route's bookkeeping: q, sampled residuals ----------------------
@@ -801,6 +903,23 @@ class _PlantMap:
             self.joints.append((j, J.position_start()))
         self.guided = top.body(top.guided)
 
+    def _rods(self, c):
+        """(carrier ends (3,k), chassis ends (3,k), R_WF (k,3,3), q columns)
+        of the SS rods' universal joints, or None; per closure."""
+        cache = self.__dict__.setdefault("_rod_cache", {})
+        hit = cache.get(id(c))
+        if hit is None or hit[0] is not c:
+            rods = [(j, i0) for j, i0 in self.joints
+                    if j.kind == "universal" and j.child in c.rods]
+            rows = [c.rods[j.child][0] for j, _ in rods]
+            val = None if not rods else (
+                np.ascontiguousarray(c.C[:, rows].real), np.ascontiguousarray(c.A[:, rows].real),
+                np.stack([j.X_PF[:3, :3] for j, _ in rods]), np.array([i0 for _, i0 in rods]))
+            if len(cache) > 16:
+                cache.clear()
+            hit = cache[id(c)] = (c, val)
+        return hit[1]
+
     def q(self, sol, q_rack=0.0):
         """(N, nq) plant positions for a MinimalSweep (rack at ``q_rack``)."""
         p, R = sol.p.real, sol.R.real
@@ -809,24 +928,20 @@ class _PlantMap:
         q = np.zeros((N, self.model.plant.num_positions()))
         hp = self.model.spec.hardpoints
         origin = c.origin.real
-        rods = [(j, i0) for j, i0 in self.joints if j.kind == "universal" and j.child in c.rods]
-        if rods:
+        rods = self._rods(c)
+        if rods is not None:
             # all SS rods at once; the rack (locked at 0) is world-aligned, so
             # X_PF is X_WF for a rod on it too
-            rows = [c.rods[j.child][0] for j, _ in rods]
-            u = (R.reshape(-1, 3) @ c.C[:, rows].real).reshape(N, 3, -1) \
-                + p[:, :, None] - c.A[:, rows].real                             # (N, 3, k)
+            C, A, R_WF, cols = rods
+            u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
             u = u / _norm(u, axis=1)[:, None, :]
-            R_WF = np.stack([j.X_PF[:3, :3] for j, _ in rods])              # (k, 3, 3)
-            uF = np.stack([u[:, :, r] @ R_WF[r] for r in range(len(rows))], axis=1)  # (N,k,3)
-            cols = np.array([i0 for _, i0 in rods])
+            uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
             q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
                 from drake_susp.kinematics.metrics import rpy_from_rotation
-                rx, ry, rz = rpy_from_rotation(R)
-                q[:, i0:i0 + 3] = np.column_stack([rx, ry, rz])
+                q[:, i0], q[:, i0 + 1], q[:, i0 + 2] = rpy_from_rotation(R)
                 q[:, i0 + 3:i0 + 6] = p - j.X_PF[:3, 3]
             elif j.kind == "prismatic" and j.child == "steering_rack":
                 q[:, i0] = q_rack
@@ -878,24 +993,28 @@ def design_pose(model, options):
     guided body."""
     from drake_susp.kinematics.assembly import AssembleModel
     q0, report = AssembleModel(model, options)
-    plant, ctx = model.plant, model.CreateContext()
-    plant.SetPositions(ctx, q0)
-    X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
-    return X[:3, 3].copy(), X[:3, :3].copy(), q0, report
+    hit = _DESIGN_POSES.get(id(model))
+    if hit is None or hit[0] is not model or not np.array_equal(hit[1], q0):
+        plant, ctx = model.plant, model.CreateContext()
+        plant.SetPositions(ctx, q0)
+        X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
+        if len(_DESIGN_POSES) > 64:
+            _DESIGN_POSES.clear()
+        hit = _DESIGN_POSES[id(model)] = (model, q0.copy(), X[:3, 3].copy(), X[:3, :3].copy())
+    return hit[2].copy(), hit[3].copy(), q0, report
+
+
+#: model id -> (model, assembled q, its guided-body pose): the pose of the
+#: plant's assembled q, recomputed whenever the assembly gives another q
+_DESIGN_POSES = {}
 
 
 def check_with_plant(model, q, flagged, every=DRAKE_CHECK_EVERY):
     """Closure residual [m] recomputed by the plant at the sample points
     (first, last, every ``every``-th, flagged).  Returns {index: residual}."""
-    closure = _plant_closure(model)
     idx = sorted(set(range(0, len(q), every)) | {len(q) - 1} | set(np.flatnonzero(flagged)))
-    out = {}
-    nc = closure.n_constraints
-    for i in idx:
-        closure.set_positions(q[i])
-        r, _ = closure.evaluate(jacobians=False)
-        out[int(i)] = float(np.max(np.abs(r[:nc])))
-    return out
+    res = _plant_closure(model).closure_residuals(q[idx])
+    return dict(zip(map(int, idx), res.tolist()))
 
 
 _CLOSURES = {}

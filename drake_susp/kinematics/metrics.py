@@ -96,8 +96,13 @@ def _num(x):
     """x as a float array, or as a complex one if it is complex (the
     formulas here are analytic, so a complex step through them gives exact
     first derivatives; see drake_susp.studies.sensitivity)."""
+    if type(x) is np.ndarray and x.dtype in _NUM_DTYPES:     # the common case, cheaply
+        return x
     x = np.asarray(x)
     return x if np.iscomplexobj(x) else x.astype(float, copy=False)
+
+
+_NUM_DTYPES = (np.dtype(float), np.dtype(complex))
 
 
 def atan2(y, x):
@@ -123,12 +128,20 @@ def _abs(x):
 
 def _cross(a, b):
     """a x b over the last axis (np.cross without its axis handling)."""
-    a, b = np.broadcast_arrays(a, b)
-    out = np.empty(a.shape, dtype=np.result_type(a, b))
+    shape = a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape)
+    out = np.empty(shape, dtype=np.result_type(a, b))
     out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
     out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
     out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
     return out
+
+
+def _broadcast(*arrays):
+    """np.broadcast_arrays, skipped when the shapes already agree."""
+    shape = arrays[0].shape
+    if all(a.shape == shape for a in arrays[1:]):
+        return arrays
+    return np.broadcast_arrays(*arrays)
 
 
 def _vec(x, name="vector"):
@@ -145,6 +158,8 @@ def _scalar_out(x):
 
 
 def _sigma(sigma):
+    if isinstance(sigma, (int, float)) and sigma in (1, -1):   # the common case, cheaply
+        return float(sigma)
     s = np.asarray(sigma, dtype=float)
     if not np.all(np.abs(s) == 1.0):
         raise UsageError("sigma must be +1 (left wheel) or -1 (right wheel)")
@@ -389,13 +404,16 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_P, "v_P")
     P = _vec(P, "P")
-    w, v, P = np.broadcast_arrays(w, v, P)
+    w, v, P = _broadcast(w, v, P)
     w2 = _dot(w, w)
-    rot = np.sqrt(w2).real > omega_tol
+    n = np.sqrt(w2)
+    rot = n.real > omega_tol
     with np.errstate(invalid="ignore", divide="ignore"):
         point = P + _cross(w, v) / w2[..., None]
-        direction = w / np.sqrt(w2)[..., None]
+        direction = w / n[..., None]
         pitch = _dot(w, v) / w2
+    if np.all(rot):                                  # no pure translation: skip the masks
+        return point, direction, _scalar_out(pitch)
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
     direction = np.where(rot[..., None], direction, vdir)
@@ -419,12 +437,12 @@ def front_view_instant_centre(omega, v_W, W, tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    w, v, W = np.broadcast_arrays(w, v, W)
+    w, v, W = _broadcast(w, v, W)
     with np.errstate(invalid="ignore", divide="ignore"):
         off = np.stack([np.zeros(w.shape[:-1]), -v[..., 2] / w[..., 0],
                         v[..., 1] / w[..., 0]], axis=-1)
     ok = np.abs(w[..., 0]) > tol
-    return np.where(ok[..., None], W + off, np.nan)
+    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
@@ -435,12 +453,12 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
     w = _vec(omega, "omega")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    w, v, W = np.broadcast_arrays(w, v, W)
+    w, v, W = _broadcast(w, v, W)
     with np.errstate(invalid="ignore", divide="ignore"):
         off = np.stack([v[..., 2] / w[..., 1], np.zeros(w.shape[:-1]),
                         -v[..., 0] / w[..., 1]], axis=-1)
     ok = np.abs(w[..., 1]) > tol
-    return np.where(ok[..., None], W + off, np.nan)
+    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
 
 
 def point_velocity(omega, v_W, W, P):
@@ -608,6 +626,9 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     cy = _hypot(R[..., 0, 0], R[..., 1, 0])
     phi_y = atan2(-R[..., 2, 0], cy)
     lock = cy.real <= gimbal_tol
+    if not np.any(lock):                             # no gimbal lock: skip the masks
+        return (_scalar_out(atan2(R[..., 2, 1], R[..., 2, 2])), _scalar_out(phi_y),
+                _scalar_out(atan2(R[..., 1, 0], R[..., 0, 0])))
     phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))
     # at lock: R01 = -sin(phi_z - s*phi_x)..., with phi_x = 0 -> phi_z = atan2(-R01, R11)
     phi_z = np.where(lock, atan2(-R[..., 0, 1], R[..., 1, 1]),
