@@ -12,7 +12,6 @@ MET" or "TARGETS MISSED: ...".
 
 import argparse
 import sys
-import time
 from pathlib import Path
 
 import numpy as np

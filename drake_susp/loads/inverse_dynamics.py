@@ -25,7 +25,6 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
 
 from drake_susp.core.errors import SingularConfigurationError, UsageError
-from drake_susp.core.linalg import lu_factor, lu_rcond, lu_solve
 from drake_susp.kinematics.assembly import AssembleModel, MakeClosure
 from drake_susp.kinematics.metrics import contact_point
 from drake_susp.kinematics.position import SolveOptions
@@ -439,7 +438,7 @@ def reaction_columns(result, names=None):
             for i, ax in enumerate("xyz"):
                 cols[f"{name}_M{ax}_{frame}_Nm"] = M[:, i]
     for k in range(result.lock_force_N.shape[1]):
-        cols[f"steering_rack_force_N" if k == 0 else f"lock_{k}_force_N"] = \
+        cols["steering_rack_force_N" if k == 0 else f"lock_{k}_force_N"] = \
             result.lock_force_N[:, k]
     for el, d in result.elements.items():
         if "tension_N" in d:

@@ -29,14 +29,14 @@ the other track is then flat. Lamat's selector words: ``bumpy`` (= bumps),
 ``flat`` and ``sine`` (= sine with its defaults).
 """
 
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 import math
 
 import numpy as np
 
 from drake_susp.core.errors import UsageError
 from drake_susp.ride.iso8608 import ISO8608_BAND, ROAD_CLASS_GD0, band_variance
-from drake_susp.ride.road_source import BumpProfile, bump_profile
+from drake_susp.ride.road_source import bump_profile
 
 __all__ = [
     "RoadSpec",

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_susp.core.errors import AssemblyError, UsageError
+from drake_susp.core.errors import UsageError
 from drake_susp.studies.sensitivity import VariantSweeps
 from drake_susp.studies.variants import parse_bounds
 
@@ -163,7 +163,6 @@ def RunDoe(spec, vary, out, samples=1000, design="lhs", seed=0, levels=3, values
     """Run the study and write ``out`` (Parquet).  ``vary``: texts
     'hardpoint.axis=±d' or '=lo:hi' [mm]; ``values``: sweep [m] (default
     -80..80 mm, 101 points).  Returns a DoeResult."""
-    import pyarrow as pa
     import pyarrow.parquet as pq
 
     out = Path(out)

@@ -5,7 +5,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
                                     LinearSpringDamper, PrismaticJoint, RevoluteJoint,
-                                    RigidBody, RotationalInertia, RpyFloatingJoint,
+                                    RotationalInertia, RpyFloatingJoint,
                                     SpatialInertia, UniversalJoint, WeldJoint)
 
 from drake_susp.core.errors import drake_model_errors
