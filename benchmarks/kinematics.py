@@ -304,9 +304,10 @@ def _build_times(reps, missed):
     if not ok:
         missed.append(f"variant build {variant * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms")
     if full * 1e3 > TARGET_BUILD_MS:
-        print(f"  note: the cold build from the file is {full * 1e3:.2f} ms > "
-              f"{TARGET_BUILD_MS:g} ms; the pure-Python YAML parse dominates (branch 'loader' "
-              "switches to the C parser)")
+        # Issue 11 asks for the build from a data file: the cold build is that target too.
+        print(f"  cold build from the file {full * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms: FAIL "
+              "(after the C parser, the safe loader's per-field schema checks dominate)")
+        missed.append(f"cold build {full * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,10 @@
 """drake-susp: vehicle suspension models on Drake MultibodyPlant.
 
-Kinematics (loop-closure sweeps, K&C metrics, velocity and acceleration
-analysis) of guided-body suspensions built from hardpoint data files, and
-modal analysis of full-vehicle ride models.  SI units, ISO 8855 axes
+Kinematics (loop-closure sweeps, K&C metrics, compliance, velocity and
+acceleration analysis) of guided-body suspensions built from hardpoint data
+files; joint loads by inverse dynamics; time simulation of quarter-car,
+rear-axle and vehicle ride Diagrams on road profiles; modal analysis of
+full-vehicle ride models; sensitivities, optimisation and DOE.  SI units, ISO 8855 axes
 (x forward, y left, z up) everywhere in the API.
 """
 
@@ -17,4 +19,12 @@ __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     ".suspension.model": ["MakeSuspensionModel", "SuspensionModel"],
     ".kinematics.sweep": ["RunKinematicSweep", "KinematicSweepResult"],
     ".kinematics.motion": ["RunMotionAnalysis", "MotionResult", "sinusoidal_travel"],
+    ".kinematics.compliance": ["RunCompliance"],
+    ".loads.inverse_dynamics": ["ComputeJointLoads", "JointLoadsResult"],
+    ".loads.cases": ["ComputeLoadCases", "LoadCaseResult"],
+    ".dynamics.quarter_car": ["MakeQuarterCarDiagram", "RunQuarterCar"],
+    ".dynamics.rear_axle": ["MakeRearAxleDiagram", "RunRearAxle"],
+    ".dynamics.vehicle_ride": ["RunRideSimulation"],
+    ".dynamics.log": ["LoadSimulationLog"],
+    ".studies.sensitivity": ["ComputeSensitivities"],
 })
