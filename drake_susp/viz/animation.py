@@ -12,6 +12,7 @@ conversion is applied.
 """
 
 import html as html_lib
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -105,6 +106,18 @@ def _checked_poses(body_points, body_poses):
     return poses, n
 
 
+def StartQuietMeshcat():
+    """A local Meshcat server without its INFO banner on stderr (pydrake's
+    import resets the 'drake' logger, so the CLI's setting does not hold)."""
+    log = logging.getLogger("drake")
+    level = log.level
+    log.setLevel(logging.WARNING)
+    try:
+        return Meshcat()
+    finally:
+        log.setLevel(level)
+
+
 def WriteSweepAnimationHtml(body_points, body_poses, path, fps=30,
                             ground_points=None, links=None, title=None, *,
                             point_radius=0.012, link_radius=0.006):
@@ -134,7 +147,7 @@ def WriteSweepAnimationHtml(body_points, body_poses, path, fps=30,
     needed) for the call and releases it on return.
     """
     poses, n_frames = _checked_poses(body_points, body_poses)
-    meshcat = Meshcat()
+    meshcat = StartQuietMeshcat()
     try:
         for k, (body, points) in enumerate(body_points.items()):
             rgba = Rgba(*_PALETTE[k % len(_PALETTE)], 1.0)

@@ -11,11 +11,11 @@ World frame W (ISO 8855, z up, metres), as Meshcat.
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, Cylinder, Meshcat, Rgba, Sphere
+from pydrake.geometry import Box, Capsule, Cylinder, Rgba, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
 
 from drake_susp.suspension.topology import GROUND, MakeTopology
-from drake_susp.viz.animation import FinishRecordingHtml, WriteStaticHtml
+from drake_susp.viz.animation import FinishRecordingHtml, StartQuietMeshcat, WriteStaticHtml
 
 __all__ = ["RigDrawing", "WriteRigAnimationHtml", "WriteQuarterCarAnimationHtml",
            "WriteRearAxleAnimationHtml"]
@@ -70,7 +70,7 @@ def WriteRigAnimationHtml(drawing, t, X, road_z, path, fps=30, title=None):
     frames = np.unique(np.searchsorted(t, np.arange(0.0, t[-1] + 1e-12, 1.0 / fps)))
     frames = frames[frames < t.size]
     ctx = plant.CreateDefaultContext()
-    meshcat = Meshcat()
+    meshcat = StartQuietMeshcat()
     try:
         bodies = [b for b in topology.bodies if b.points and plant.HasBodyNamed(b.name)]
         for b in bodies:
