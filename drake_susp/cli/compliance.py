@@ -78,3 +78,7 @@ def _report(result, preload):
             "checks": {"work_J": float(result.work_J[0]),
                        "twice_elastic_energy_J": float(2 * result.energy_J[0]),
                        "newton_iterations": int(result.iterations[0])}}
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp compliance double_wishbone --case lateral --force 1000 --json out/c.json --csv out/c.csv --range -3000:3000:250"""

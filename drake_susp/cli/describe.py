@@ -27,3 +27,7 @@ def run(args):
         for key in ("bodies", "joints", "constraints"):
             print(f"  {key}: " + ", ".join(d["name"] for d in info[key]))
     return 0
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp describe five_link --json"""

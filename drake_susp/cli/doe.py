@@ -77,3 +77,7 @@ def _plot(args, spec, path):
             raise UsageError(f"--plot-metric {m}: no such column in {path}")
     data = {n: table[n].to_numpy() for n in variables + metrics}
     plot_scatter_matrix(data, args.plot, f"{spec.name} DOE ({table.num_rows} variants)")
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp doe five_link --vary tierod_chassis.z=±5 --vary lateral_chassis.z=±5 --samples 1000 --design lhs --out out/doe.parquet"""

@@ -49,3 +49,7 @@ def run(args):
     print(f"{args.file} -> {args.out}: {model.spec.template}, DOF {rep.mobility}, "
           f"design residual {rep.design_residual_m:.1e} m, {len(model.spec.links)} links")
     return 0
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp import-chrono DoubleWishbone.json --out out/dw.yaml"""

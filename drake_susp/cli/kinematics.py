@@ -93,3 +93,8 @@ def _write_kinematics_outputs(args, model, mode, result, tmp):
         points = {b: pts for b, pts in model.body_points.items() if b in result.body_poses}
         WriteSweepAnimationHtml(points, result.body_poses, tmp[args.html], ground_points=ground,
                                 title=f"{model.spec.name} {mode} sweep")
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp kinematics macpherson_405 --travel -80:80:1 --csv out/mac.csv --plot out/mac.png --html out/mac.html
+  drake-susp kinematics axle_2s1c --roll -6.676:6.676:0.1 --heave 40 --csv out/roll.csv"""

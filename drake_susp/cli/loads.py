@@ -221,3 +221,8 @@ def _run_case(args, model):
             print(f"   bushing {name}: force ({f[0]:.1f}, {f[1]:.1f}, {f[2]:.1f}) N, moment "
                   f"({m[0]:.2f}, {m[1]:.2f}, {m[2]:.2f}) N m on the link, bushing frame")
     return 0
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp loads macpherson_405 --motion sine:amplitude_mm=80:omega=5 --csv out/loads.csv --plot out/loads.png
+  drake-susp loads five_link --case cornering --json out/cases.json"""

@@ -9,6 +9,7 @@ only what building its parser needs, and its ``run(args)`` imports the
 analysis, so one subcommand never pays for another's imports.
 """
 
+import argparse
 import importlib
 import logging
 import sys
@@ -29,7 +30,10 @@ def _parser():
                        description="Suspension kinematics and modal analysis on Drake.")
     sub = p.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS:
-        importlib.import_module(f"drake_susp.cli.{name}").add_parser(sub)
+        module = importlib.import_module(f"drake_susp.cli.{name}")
+        cmd = module.add_parser(sub)
+        cmd.formatter_class = argparse.RawDescriptionHelpFormatter
+        cmd.epilog = f"example:\n  {module.EXAMPLE}"
     return p
 
 

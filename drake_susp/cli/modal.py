@@ -138,3 +138,8 @@ def main(argv=None):
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp modal kunchev_fig1 --report out/fig1.md --plot out/modes.png --frf out/frf.png
+  drake-susp modal --compare kunchev_fig1 kunchev_fig2 kunchev_fig3 --report out/compare.md"""

@@ -43,3 +43,7 @@ def run(args):
           f"peak |omega| {np.abs(res.omega_radps).max():.4g} rad/s, "
           f"peak |alpha| {np.abs(res.alpha_radps2).max():.4g} rad/s^2")
     return 0
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp motion macpherson_405 --amplitude 80 --omega 5 --duration 2 --csv out/motion.csv"""

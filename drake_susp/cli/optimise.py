@@ -149,3 +149,7 @@ def _write_variant(spec, res, path, load_suspension):
         if np.any(np.abs(d) > 0):
             lines.append(f"  {name}: [{float(d[0])!r}, {float(d[1])!r}, {float(d[2])!r}]")
     path.write_text("\n".join(lines) + "\n")
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp optimise five_link --vary upper_front_chassis.z=-20:20 --vary lateral_chassis.z=-20:20 --objective toe_rms:1 --constraint camber_gain_deg_per_mm@all~10% --travel -80:80:5 --out out/opt"""

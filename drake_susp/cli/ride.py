@@ -110,3 +110,7 @@ def run(args):
     print(f"  {res.steps} steps, {res.wall_time_s:.3f} s wall, "
           f"{res.real_time_factor:.1f}x real time")
     return 0
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp ride kunchev_fig1 --class C --speed 20 --duration 5 --out out/ride"""

@@ -81,3 +81,7 @@ def _write_rows(rows, path):
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.12g}" if isinstance(v, float) else v) for k, v in r.items()})
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp sensitivity five_link --metric bump_steer_deg_per_mm --at 0 --csv out/sens.csv --plot out/sens.png"""

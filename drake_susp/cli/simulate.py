@@ -132,3 +132,7 @@ def _print_summary(rig, s, out):
     print(f"{rig.spec.name} quarter car -> {out}")
     for k, v in rows:
         print(f"  {k:<{width}}  {v}")
+
+
+#: Shown under --help.
+EXAMPLE = """drake-susp simulate five_link --road sine:amplitude_mm=40:wavelength_m=5 --speed 10 --duration 3 --out out/run1 --html"""
