@@ -61,14 +61,23 @@ _DEG = 180.0 / np.pi
 # -- complex-safe small helpers ---------------------------------------------
 def _cross(a, b, axis=-1):
     """a x b along ``axis`` (-1 or 1; complex-safe, less overhead than np.cross)."""
-    sl = (lambda i: (..., i)) if axis == -1 else (lambda i: (slice(None), i))
-    a0, a1, a2 = a[sl(0)], a[sl(1)], a[sl(2)]
-    b0, b1, b2 = b[sl(0)], b[sl(1)], b[sl(2)]
-    shape = np.broadcast_shapes(a.shape, b.shape)
+    if axis != -1:
+        return np.moveaxis(_cross(np.moveaxis(a, 1, -1), np.moveaxis(b, 1, -1)), -1, 1)
+    shape = a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape)
     out = np.empty(shape, dtype=np.result_type(a, b))
-    out[sl(0)] = a1 * b2 - a2 * b1
-    out[sl(1)] = a2 * b0 - a0 * b2
-    out[sl(2)] = a0 * b1 - a1 * b0
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    out[..., 0] = a1 * b2 - a2 * b1
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
+    return out
+
+
+def _cols(x, y, z):
+    """The (N, 3) array with columns x, y, z (np.stack(axis=1) with less
+    overhead)."""
+    out = np.empty(x.shape + (3,), dtype=np.result_type(x, y, z))
+    out[..., 0], out[..., 1], out[..., 2] = x, y, z
     return out
 
 
@@ -136,7 +145,9 @@ def _orthonormal(R):
     x = R[:, :, 0] / _norm(R[:, :, 0])[:, None]
     y = R[:, :, 1] - x * _dot(x, R[:, :, 1])[:, None]
     y = y / _norm(y)[:, None]
-    return np.stack([x, y, _cross(x, y)], axis=2)
+    out = np.empty(R.shape, dtype=x.dtype)
+    out[:, :, 0], out[:, :, 1], out[:, :, 2] = x, y, _cross(x, y)
+    return out
 
 
 def _unit(v):
@@ -762,13 +773,13 @@ def spring_rows(sol, name):
         rho = np.sqrt(rho2)
         cth, sth = a[:, 2] / rho, -a[:, 1] / rho
         py, pz = pS[..., 1], pS[..., 2]
-        r = _rotv_any(R_F, np.stack([pS[..., 0] + 0 * cth, cth * py - sth * pz,
-                                     sth * py + cth * pz], axis=1))   # S - P0
+        r = _rotv_any(R_F, _cols(pS[..., 0] + 0 * cth, cth * py - sth * pz,
+                                    sth * py + cth * pz))   # S - P0
         u = P0 + r - anchor
         length = _norm(u)
         axis = R_F[..., :, 0]
         c_s = _dot(_cross(r, u / length[:, None]), axis)  # d(length)/d(theta)
-        k = _rotv_any(R_F, np.stack([0 * rho2, -a[:, 2] / rho2, a[:, 1] / rho2], axis=1))
+        k = _rotv_any(R_F, _cols(0 * rho2, -a[:, 2] / rho2, a[:, 1] / rho2))
         g = c_s[:, None] * k
     else:
         _, row, R_WF, p_B = data
@@ -776,15 +787,17 @@ def spring_rows(sol, name):
         # all in the rod's chassis frame F, rotated to world once at the end
         x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
         w = sb * x0 - cb * z0
-        r = np.stack([cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w], axis=1)  # S - A
+        r = _cols(cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w)  # S - A
         u = r + _rotTv(R_WF, A - anchor)
         length = _norm(u)
         y = _cross(r, u) / length[:, None]                 # r x u_hat
         m_y = ca * y[:, 1] + sa * y[:, 2]
         yb = y[:, 0] / cb2
-        z = np.stack([m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb], axis=1)
+        z = _cols(m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb)
         g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[:, None]) / L[:, None])
-    cache[name] = length, np.concatenate([g, _cross(x, g)], axis=1)
+    row = np.empty((len(g), 6), dtype=np.result_type(g, x))
+    row[:, :3], row[:, 3:] = g, _cross(x, g)
+    cache[name] = length, row
     return cache[name]
 
 
