@@ -580,7 +580,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     if Jinv is None:
         raise AssemblyError("singular minimal Jacobian in the batched sweep")
     tangent = lsolve(J, Jinv, -cl.dF_ds(len(x_all)), range(closure.n_closure, 6))
-    rcond = 1.0 / (_norm1(J) * _norm1(Jinv))
+    rcond = 1.0 / _norm1_product(J, Jinv)
     residual = _rowmax_abs(F[:, :closure.n_closure])
     return MinimalSweep(cl, x_all, p, R, tangent, residual, rcond, ok, it, J, Jinv,
                         vidx, N)
@@ -686,16 +686,20 @@ def _converged(F, tol):
     return (_rowmax_abs(F) < tol) & np.all(np.isfinite(F.real), axis=1)
 
 
-def _norm1(M):
-    """1-norm of each matrix of a stack (column sums, written out)."""
-    A = np.abs(M.real)
+def _norm1_product(J, Jinv):
+    """Product of the 1-norms of the matrices of two stacks of the same
+    shape (column sums, written out; both stacks in one pass)."""
+    N = len(J)
+    A = np.empty((2 * N,) + J.shape[1:])
+    np.abs(J.real, out=A[:N])
+    np.abs(Jinv.real, out=A[N:])
     s = A[:, 0] + A[:, 1]
     for k in range(2, 6):
         s += A[:, k]
     m = s[:, 0].copy()
     for k in range(1, 6):
         np.maximum(m, s[:, k], out=m)
-    return m
+    return m[:N] * m[N:]
 
 
 # -- raw vectors for the K&C columns -----------------------------------------

@@ -438,11 +438,13 @@ def front_view_instant_centre(omega, v_W, W, tol=1e-12):
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
     w, v, W = _broadcast(w, v, W)
+    out = np.empty(W.shape, dtype=np.result_type(w, v, W))   # W + (0, -v_z, v_y)/omega_x
     with np.errstate(invalid="ignore", divide="ignore"):
-        off = np.stack([np.zeros(w.shape[:-1]), -v[..., 2] / w[..., 0],
-                        v[..., 1] / w[..., 0]], axis=-1)
+        out[..., 0] = W[..., 0]
+        out[..., 1] = W[..., 1] - v[..., 2] / w[..., 0]
+        out[..., 2] = W[..., 2] + v[..., 1] / w[..., 0]
     ok = np.abs(w[..., 0]) > tol
-    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
+    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
@@ -454,11 +456,13 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
     w, v, W = _broadcast(w, v, W)
+    out = np.empty(W.shape, dtype=np.result_type(w, v, W))   # W + (v_z, 0, -v_x)/omega_y
     with np.errstate(invalid="ignore", divide="ignore"):
-        off = np.stack([v[..., 2] / w[..., 1], np.zeros(w.shape[:-1]),
-                        -v[..., 0] / w[..., 1]], axis=-1)
+        out[..., 0] = W[..., 0] + v[..., 2] / w[..., 1]
+        out[..., 1] = W[..., 1]
+        out[..., 2] = W[..., 2] - v[..., 0] / w[..., 1]
     ok = np.abs(w[..., 1]) > tol
-    return W + off if np.all(ok) else np.where(ok[..., None], W + off, np.nan)
+    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
 
 
 def point_velocity(omega, v_W, W, P):
