@@ -123,13 +123,17 @@ _SKEW[1, 2], _SKEW[1, 6] = 1.0, -1.0
 _SKEW[2, 3], _SKEW[2, 1] = 1.0, -1.0
 
 
+#: Series coefficients of sin(th)/th and (1 - cos(th))/th^2, one row each.
+_SERIES = np.array([[1.0, 0.5], [1 / 6, 1 / 24], [1 / 120, 1 / 720], [5040.0, 40320.0]])[:, :, None]
+
+
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
     th2 = _dot(dth, dth)
     if th2.real.max() < 2.5e-3:
         # |dth| < 0.05: the series to th^6 is exact to 1e-16
-        a = 1.0 - th2 * (1 / 6 - th2 * (1 / 120 - th2 / 5040))
-        b = 0.5 - th2 * (1 / 24 - th2 * (1 / 720 - th2 / 40320))
+        # a = 1 - th2 (1/6 - th2 (1/120 - th2/5040)), b = 0.5 - th2 (1/24 - ...): both at once
+        a, b = _SERIES[0] - th2 * (_SERIES[1] - th2 * (_SERIES[2] - th2 / _SERIES[3]))
     else:
         small = th2.real < 1e-8
         th = np.sqrt(np.where(small, 1.0, th2))
