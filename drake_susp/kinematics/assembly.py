@@ -7,7 +7,6 @@ steering lock) and :func:`AssembleModel` (the design pose and its
 mobility, checked against the file).
 """
 
-import dataclasses
 
 import numpy as np
 
@@ -62,7 +61,7 @@ def AssembleModel(model, options=SolveOptions()):
     model's lock) and remembered in the model's memo.  Raises AssemblyError
     naming the file if the links leave a mobility other than the file
     declares."""
-    key = dataclasses.astuple(options)
+    key = options                        # frozen dataclass: hashed and compared by value
     with model._assembly_lock:
         if key not in model._assemblies:
             q, report = AssembleDesign(MakeClosure(model), model.q_design, model.n_locked,

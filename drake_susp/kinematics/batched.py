@@ -154,6 +154,11 @@ def _orthonormal(R):
     return out
 
 
+def _clip1(x):
+    """np.clip(x, -1, 1) (nan kept) without its dispatch overhead."""
+    return np.minimum(np.maximum(x, -1.0), 1.0)
+
+
 def _unit(v):
     return v / _norm(v)
 
@@ -967,7 +972,7 @@ class _PlantMap:
             u = u / _norm(u, axis=1)[:, None, :]
             uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
-            q[:, cols + 1] = np.arcsin(np.clip(uF[:, :, 0], -1, 1))
+            q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0]))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
                 from drake_susp.kinematics.metrics import rpy_from_rotation
@@ -997,7 +1002,7 @@ class _PlantMap:
         R_WM = R @ X_CM[:3, :3]
         u = R_WM[:, :, 2] @ R_WF                      # strut axis in F
         a = np.arctan2(-u[:, 1], u[:, 2])
-        b = np.arcsin(np.clip(u[:, 0], -1, 1))
+        b = np.arcsin(_clip1(u[:, 0]))
         q[:, i0], q[:, i0 + 1] = a, b
         ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
         R_FS = _rx_ry(sa, ca, sb, cb)
@@ -1042,7 +1047,7 @@ _DESIGN_POSES = {}
 def check_with_plant(model, q, flagged, every=DRAKE_CHECK_EVERY):
     """Closure residual [m] recomputed by the plant at the sample points
     (first, last, every ``every``-th, flagged).  Returns {index: residual}."""
-    idx = sorted(set(range(0, len(q), every)) | {len(q) - 1} | set(np.flatnonzero(flagged)))
+    idx = sorted(set(range(0, len(q), every)) | {len(q) - 1} | set(np.flatnonzero(flagged).tolist()))
     res = _plant_closure(model).closure_residuals(q[idx])
     return dict(zip(map(int, idx), res.tolist()))
 
