@@ -1,7 +1,7 @@
 """`drake-susp doe`: design of experiments over hardpoint variants on Dask
 (a LocalCluster, or any cluster by its scheduler address), Parquet out."""
 
-from drake_susp.cli.common import parse_range
+from drake_susp.cli.common import range_option
 from drake_susp.core.errors import UsageError
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix
 
@@ -18,7 +18,7 @@ def add_parser(sub):
     k.add_argument("--design", choices=["lhs", "sobol", "full"], default="lhs")
     k.add_argument("--levels", type=int, default=3, help="levels per variable (full)")
     k.add_argument("--seed", type=int, default=0)
-    k.add_argument("--travel", default="-80:80:1.6",
+    k.add_argument("--travel", default="-80:80:1.6", type=range_option("travel"),
                    help="wheel travel start:stop:step [mm] (default -80:80:1.6, 101 points)")
     k.add_argument("--out", required=True, help="results file (.parquet)")
     k.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. "
@@ -48,9 +48,9 @@ def run(args):
     check_suffix(args.plot, IMAGE_SUFFIXES, "--plot")
     spec = load_suspension(args.model)
     mode = "opposite" if spec.template == "rigid_axle" else "parallel"
-    values = parse_range(args.travel) * 1e-3
+    values = args.travel * 1e-3
     if not np.any(np.abs(values) < 1e-12):
-        raise UsageError(f"--travel {args.travel}: must contain the design point 0")
+        raise UsageError("--travel: must contain the design point 0")
     bar = ProgressBar(f"doe {spec.name}", enabled=not args.quiet)
     res = RunDoe(spec, args.vary, args.out, args.samples, args.design, args.seed, args.levels,
                  values, mode, args.scheduler, args.workers, args.chunk, args.resume,

@@ -4,7 +4,7 @@ a variant data file and re-swept by the plant's own Newton route."""
 
 from pathlib import Path
 
-from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
+from drake_susp.cli.common import DEFAULT_TRAVEL, range_option
 from drake_susp.core.errors import UsageError
 
 __all__ = ["add_parser", "run"]
@@ -26,7 +26,7 @@ def add_parser(sub):
     k.add_argument("--constraint", action="append", default=[],
                    help="<column>@<travel mm|mean>~<p>%%, <column>@<travel>=lo:hi, or "
                         "<link>.length=lo:hi [mm] (repeatable)")
-    k.add_argument("--travel", default=None,
+    k.add_argument("--travel", default=DEFAULT_TRAVEL, type=range_option("travel"),
                    help=f"wheel travel start:stop:step [mm] (default {DEFAULT_TRAVEL}; must "
                         "contain 0)")
     k.add_argument("--maxiter", type=int, default=100)
@@ -61,7 +61,7 @@ def run(args):
     if spec.template != "independent":
         raise UsageError(f"{spec.source_file}: optimise sweeps wheel travel of an independent "
                          "corner")
-    values = parse_range(args.travel or DEFAULT_TRAVEL) * 1e-3
+    values = args.travel * 1e-3
     bar = ProgressBar(f"optimise {spec.name}", enabled=True)
     res = OptimiseHardpoints(spec, values, args.vary, args.objective, args.constraint,
                              maxiter=args.maxiter, progress=bar)

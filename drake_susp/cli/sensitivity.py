@@ -1,7 +1,7 @@
 """`drake-susp sensitivity`: exact derivatives of K&C columns with respect to
 the hardpoint coordinates (and link lengths, wheel radius)."""
 
-from drake_susp.cli.common import DEFAULT_TRAVEL, parse_range
+from drake_susp.cli.common import DEFAULT_TRAVEL, range_option
 from drake_susp.core.errors import UsageError
 from drake_susp.core.io import IMAGE_SUFFIXES, check_suffix, staged_outputs
 
@@ -16,7 +16,7 @@ def add_parser(sub):
     k.add_argument("--at", type=float, action="append",
                    help="sweep value [mm, or deg for roll] at which to report "
                         "(repeatable; default every sweep point)")
-    k.add_argument("--travel", default=None,
+    k.add_argument("--travel", default=DEFAULT_TRAVEL, type=range_option("travel"),
                    help=f"wheel travel start:stop:step [mm] (default {DEFAULT_TRAVEL})")
     k.add_argument("--mode", default=None,
                    choices=["parallel", "opposite", "single", "heave", "roll"],
@@ -45,7 +45,7 @@ def run(args):
         raise UsageError("--top must be at least 1")
     spec = load_suspension(args.model)
     mode = args.mode or ("opposite" if spec.template == "rigid_axle" else "parallel")
-    values = parse_range(args.travel or DEFAULT_TRAVEL)
+    values = args.travel
     values = np.radians(values) if mode == "roll" else values * 1e-3
     variables = args.vary or design_variables(spec, ("hardpoint", "length", "radius"))
     with staged_outputs(args.csv, args.plot) as tmp:

@@ -16,9 +16,9 @@ exit status 2, and nothing is written.
 """
 
 import argparse
-import math
 
-from drake_susp.core.errors import UsageError
+from drake_susp.cli.common import (MAX_STEPS, bounded_float, check_simulation_size,
+                                   output_dir)
 
 __all__ = ["add_parser", "run"]
 
@@ -32,29 +32,21 @@ def add_parser(subparsers):
     p.add_argument("--road", default="flat",
                    help="road spec, e.g. sine:amplitude_mm=40:wavelength_m=5, "
                         "bump:height_mm=80:length_m=0.5, bumpy, flat (default flat)")
-    p.add_argument("--speed", type=float, default=10.0, help="speed [m/s] (default 10)")
-    p.add_argument("--duration", type=float, default=3.0, help="simulated time [s] (default 3)")
-    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--speed", type=bounded_float("ride_speed", allow_zero=True), default=10.0,
+                   help="speed [m/s] (default 10)")
+    p.add_argument("--duration", type=bounded_float("duration"), default=3.0,
+                   help="simulated time [s] (default 3)")
+    p.add_argument("--out", type=output_dir, required=True, help="output folder")
     p.add_argument("--html", action="store_true", help="also write animation.html (Meshcat)")
-    p.add_argument("--dt", type=float, default=1e-3, help="plant time step [s] (default 0.001)")
-    p.add_argument("--log-rate", type=float, default=1000.0,
+    p.add_argument("--dt", type=bounded_float("dt"), default=1e-3,
+                   help="plant time step [s] (default 0.001)")
+    p.add_argument("--log-rate", type=bounded_float("rate"), default=1000.0,
                    help="logging rate [Hz] (default 1000)")
-    p.add_argument("--drop-mm", type=float, default=0.0,
+    p.add_argument("--drop-mm", type=bounded_float("travel"), default=0.0,
                    help="start the whole corner this far above design [mm] (default 0)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
     return p
-
-
-def _check(args):
-    for name, value, low in (("--speed", args.speed, 0.0), ("--duration", args.duration, None),
-                             ("--dt", args.dt, None), ("--log-rate", args.log_rate, None)):
-        ok = math.isfinite(value) and (value >= low if low is not None else value > 0)
-        if not ok:
-            raise UsageError(f"command line: field '{name}': must be a finite number "
-                             f"{'>= 0' if low is not None else '> 0'}, got {value}")
-    if not math.isfinite(args.drop_mm):
-        raise UsageError(f"command line: field '--drop-mm': must be finite, got {args.drop_mm}")
 
 
 def run(args):
@@ -71,7 +63,9 @@ def run(args):
     from drake_susp.viz.modal_plots import close_figure
     from drake_susp.viz.rig_plots import plot_quarter_car_log
 
-    _check(args)
+    steps = args.duration / min(args.dt, 1.0 / args.log_rate)
+    check_simulation_size(args.duration, steps,
+                          f"--duration {args.duration:g} s at --dt {args.dt:g} s", MAX_STEPS)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise OSError(f"cannot write {out}: not a directory")
