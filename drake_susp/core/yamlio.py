@@ -125,9 +125,117 @@ def _check_events(text, source, max_depth):
         loader.dispose()
 
 
+class _Fallback(Exception):
+    """The fast path met something it leaves to the full route."""
+
+
+_TAG = "tag:yaml.org,2002:"
+_RESOLVERS = yaml.resolver.Resolver.yaml_implicit_resolvers
+_BOOLS = yaml.constructor.SafeConstructor.bool_values
+_DEFAULT_TAGS = (None, "!", _TAG + "map", _TAG + "seq")
+
+
+def _convert(tag, value, constructor):
+    """Python value of the plain scalar ``value`` resolved to ``tag``."""
+    if tag == _TAG + "float" and "_" not in value and ":" not in value:
+        try:
+            return float(value)
+        except ValueError:
+            pass
+    elif tag == _TAG + "int" and value.lstrip("+-").isdigit() \
+            and (value.lstrip("+-")[0] != "0" or value.lstrip("+-") == "0"):
+        return int(value)
+    elif tag == _TAG + "bool":
+        return _BOOLS[value.lower()]
+    elif tag == _TAG + "null":
+        return None
+    elif tag not in (_TAG + "float", _TAG + "int", _TAG + "timestamp"):
+        raise _Fallback
+    return constructor.yaml_constructors[tag](constructor, yaml.ScalarNode(tag, value))
+
+
+def _plain(value, constructor):
+    """Implicitly resolved value of a plain scalar, as SafeLoader resolves it."""
+    for tag, regexp in _RESOLVERS.get(value[:1], ()):
+        if regexp.match(value):
+            return _convert(tag, value, constructor)
+    return value
+
+
+def _fast_parse(text, max_depth):
+    """One pass over libyaml's events, building the document directly: the
+    common case of a clean data file.  Raises _Fallback on anything else
+    (anchors, aliases, tags, merge keys, complex or duplicate keys, deep
+    nesting, malformed YAML, several documents), which the full route then
+    handles with its exact messages."""
+    loader = _Loader(text)
+    try:
+        stack = []          # [container, pending key or _NO_KEY, seen keys]
+        root = None
+        documents = 0
+        while True:
+            event = loader.get_event()
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                if event.anchor is not None:
+                    raise _Fallback
+                if event.tag is None and event.implicit[0]:
+                    value = _plain(event.value, loader)
+                elif event.tag in (None, "!"):
+                    value = event.value
+                else:
+                    raise _Fallback
+            elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+                if event.anchor is not None or event.tag not in _DEFAULT_TAGS \
+                        or len(stack) >= max_depth:
+                    raise _Fallback
+                stack.append([{} if kind is yaml.MappingStartEvent else [], _NO_KEY, None])
+                continue
+            elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+                value = stack.pop()[0]
+            elif kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise _Fallback
+                continue
+            elif kind is yaml.StreamEndEvent:
+                return root
+            elif kind is yaml.StreamStartEvent or kind is yaml.DocumentEndEvent:
+                continue
+            else:
+                raise _Fallback
+            if not stack:
+                root = value
+                continue
+            top = stack[-1]
+            container = top[0]
+            if type(container) is list:
+                container.append(value)
+            elif top[1] is _NO_KEY:
+                if kind is not yaml.ScalarEvent or value == "<<" or value in container:
+                    raise _Fallback
+                top[1] = value
+            else:
+                container[top[1]] = value
+                top[1] = _NO_KEY
+    except _Fallback:
+        raise
+    except Exception:
+        raise _Fallback from None
+    finally:
+        loader.dispose()
+
+
+_NO_KEY = object()
+
+
 def parse_yaml_text(text, source, max_depth=MAX_DEPTH):
     """Parse YAML ``text`` with the guards of :func:`read_yaml`; ``source``
     names it in messages.  Returns the document (None if empty)."""
+    try:
+        return _fast_parse(text, max_depth)
+    except _Fallback:
+        pass
     _check_events(text, source, max_depth)
     loader = _StrictLoader(text)
     try:
