@@ -132,4 +132,14 @@ class Checker:
     def numbers(self, value, where, n, quantity="factor", scale=1.0):
         """A list of ``n`` numbers (SI floats)."""
         self.sequence(value, where, length=n, what="numbers")
-        return [self.number(v, f"{where}[{i}]", quantity, scale) for i, v in enumerate(value)]
+        limit = QUANTITY_LIMITS[quantity]
+        out = []
+        for v in value:     # the common case; anything odd gets number()'s message
+            kind = type(v)
+            if (kind is float or (kind is int and -MAX_INTEGER <= v <= MAX_INTEGER)) \
+                    and abs(v * scale) <= limit:
+                out.append(float(v) * scale)
+            else:
+                return [self.number(v, f"{where}[{i}]", quantity, scale)
+                        for i, v in enumerate(value)]
+        return out

@@ -17,6 +17,7 @@ one inheritance key, ``extends`` (``base``, the key of older vehicle files,
 is accepted as an alias).
 """
 
+import re
 from importlib import resources
 from pathlib import Path
 
@@ -135,6 +136,19 @@ _BOOLS = yaml.constructor.SafeConstructor.bool_values
 _DEFAULT_TAGS = (None, "!", _TAG + "map", _TAG + "seq")
 
 
+#: Plain scalars SafeLoader reads as booleans or null, and their values; the
+#: only implicit resolutions of a scalar starting with an ASCII letter.
+_WORDS = {**{w: b for word, b in _BOOLS.items()
+             for w in (word, word.capitalize(), word.upper())},
+          "null": None, "Null": None, "NULL": None}
+_NUMBER_START = frozenset("0123456789+-.")
+#: Subsets of SafeLoader's float and int patterns (no '_', ':', base
+#: prefixes or .inf/.nan), read with float() and int(); the rest goes to
+#: _plain.
+_DECIMAL_FLOAT = re.compile(r"[-+]?[0-9]+\.[0-9]*(?:[eE][-+][0-9]+)?\Z").match
+_DECIMAL_INT = re.compile(r"[-+]?(?:0|[1-9][0-9]*)\Z").match
+
+
 def _convert(tag, value, constructor):
     """Python value of the plain scalar ``value`` resolved to ``tag``."""
     if tag == _TAG + "float" and "_" not in value and ":" not in value:
@@ -180,7 +194,19 @@ def _fast_parse(text, max_depth):
                 if event.anchor is not None:
                     raise _Fallback
                 if event.tag is None and event.implicit[0]:
-                    value = _plain(event.value, loader)
+                    value = event.value
+                    first = value[:1]
+                    if first in _NUMBER_START:
+                        if _DECIMAL_FLOAT(value):
+                            value = float(value)
+                        elif _DECIMAL_INT(value):
+                            value = int(value)
+                        else:
+                            value = _plain(value, loader)
+                    elif first.isalpha() and first.isascii():
+                        value = _WORDS.get(value, value)
+                    elif first in _RESOLVERS:
+                        value = _plain(value, loader)
                 elif event.tag in (None, "!"):
                     value = event.value
                 else:
