@@ -1,20 +1,52 @@
-"""Small frame constructions shared by the loader and the topology."""
+"""Small frame constructions shared by the loader and the topology.
+
+The 3-vector arithmetic is plain Python on floats (numpy's call overhead
+dominates on 3-vectors); dot products and norms stay numpy's (``x @ x``, the
+BLAS dot np.linalg.norm uses), so the results are bit-identical to the
+vectorised formulas the docstrings state."""
+
+import math
 
 import numpy as np
 
 __all__ = ["frame_with_z", "rotation_between", "rs_arm_frame"]
 
 
+def _unit(v):
+    """(unit vector of ``v`` as three floats, |v|) for a float ndarray ``v``;
+    |v| = sqrt(v . v), as np.linalg.norm computes it; NaNs for a zero v."""
+    n = math.sqrt(v @ v)
+    if n == 0.0:                        # as numpy's 0/0
+        return (math.nan,) * 3, 0.0
+    a, b, c = v.tolist()
+    return (a / n, b / n, c / n), n
+
+
+def _columns(x, y, z):
+    """3x3 array with columns x, y, z (three-float sequences)."""
+    return np.array([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
+
+
+def _cross(a, b):
+    """a x b on three-float sequences (numpy's cross: products, then difference)."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
 def frame_with_z(z, x_hint=None):
     """A rotation matrix whose third column is the unit vector along ``z``;
     its x axis is ``x_hint`` (default: world x, or world y when z is near
     x) made orthogonal to z."""
-    z = np.asarray(z, float) / np.linalg.norm(z)
+    z, _ = _unit(np.asarray(z, float))
     if x_hint is None:
-        x_hint = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = x_hint - z * (x_hint @ z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
+        # hint . z is z[0] (world x) or z[1] (world y): x = hint - z (hint . z)
+        s = z[0] if abs(z[0]) < 0.9 else z[1]
+        h = (1.0, 0.0, 0.0) if abs(z[0]) < 0.9 else (0.0, 1.0, 0.0)
+    else:
+        h = np.asarray(x_hint, float)
+        s = float(h @ np.array(z))
+        h = h.tolist()
+    x, _ = _unit(np.array([h[0] - z[0] * s, h[1] - z[1] * s, h[2] - z[2] * s]))
+    return _columns(x, _cross(z, x), z)
 
 
 def rotation_between(a, b):
@@ -37,11 +69,11 @@ def rs_arm_frame(P0, P1, apex):
     ``apex``: x along the hinge (P0 to P1), z from the hinge line to the
     apex.  Returns (R, radius [m]); radius 0 means the apex is on the hinge
     line (R is then not defined and None is returned for it)."""
-    u = (P1 - P0) / np.linalg.norm(P1 - P0)
-    d = apex - P0
-    arm = d - u * (d @ u)
-    radius = float(np.linalg.norm(arm))
+    u, _ = _unit(np.asarray(P1 - P0, float))
+    d = np.asarray(apex - P0, float)
+    s = float(d @ np.array(u))
+    d0, d1, d2 = d.tolist()
+    arm, radius = _unit(np.array([d0 - u[0] * s, d1 - u[1] * s, d2 - u[2] * s]))
     if radius == 0.0:
         return None, 0.0
-    z = arm / radius
-    return np.column_stack([u, np.cross(z, u), z]), radius
+    return _columns(u, _cross(arm, u), arm), radius

@@ -14,6 +14,18 @@ from drake_susp.suspension.topology import MakeTopology
 __all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
 
 
+_EYE4 = np.eye(4)
+_EYE4_BYTES = _EYE4.tobytes()
+#: np.allclose(X, I) tolerances (atol 1e-8, rtol 1e-5) per entry of the identity.
+_CLOSE_TO_EYE4 = 1e-8 + 1e-5 * _EYE4
+
+
+def _is_identity(X):
+    """np.allclose(X, I4), with an exact-identity fast path."""
+    X = np.asarray(X, float)
+    return X.tobytes() == _EYE4_BYTES or bool((np.abs(X - _EYE4) <= _CLOSE_TO_EYE4).all())
+
+
 def to_rigid_transform(X):
     """4x4 numpy transform -> RigidTransform."""
     return RigidTransform(RotationMatrix(X[:3, :3]), X[:3, 3])
@@ -37,7 +49,7 @@ def AddSuspension(plant, topology, model_instance=None):
 
     def frame(body_name, X, name):
         parent = plant.world_frame() if body_name == "world" else bodies[body_name].body_frame()
-        if np.allclose(X, np.eye(4)):
+        if _is_identity(X):
             return parent
         return plant.AddFrame(FixedOffsetFrame(name, parent, to_rigid_transform(X)))
 

@@ -21,6 +21,7 @@ Template:
   joint along the rack direction; the rack is locked during kinematics.
 """
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -41,9 +42,13 @@ _AUX_MASS = 1e-3
 _AUX_INERTIA = 1e-7
 
 
+_EYE3 = np.eye(3)
+_EYE4 = np.eye(4)
+
+
 def pose(R=None, p=None):
     """4x4 transform from rotation ``R`` (3x3) and translation ``p`` (3,)."""
-    X = np.eye(4)
+    X = _EYE4.copy()
     if R is not None:
         X[:3, :3] = R
     if p is not None:
@@ -112,9 +117,9 @@ def MakeTopology(spec):
     """Build the :class:`Topology` of a :class:`~drake_susp.suspension.spec.SuspensionSpec`."""
     g = spec.guided
     hp = spec.hardpoints
-    bodies = [BodyDef(GROUND, 1.0, np.zeros(3), np.eye(3), np.eye(4),
+    bodies = [BodyDef(GROUND, 1.0, np.zeros(3), _EYE3.copy(), _EYE4.copy(),
                       {n: p.copy() for n, p in hp.items()})]
-    joints = [JointDef("ground_weld", "weld", "world", GROUND, np.eye(4), np.eye(4))]
+    joints = [JointDef("ground_weld", "weld", "world", GROUND, _EYE4.copy(), _EYE4.copy())]
     balls, springs, mounts = [], [], []
     carrier_points = {}
     for name in _guided_point_names(spec):
@@ -126,8 +131,8 @@ def MakeTopology(spec):
     rack_parent = GROUND
     rack_joint = None
     if spec.steerable:
-        bodies.append(BodyDef(RACK, _AUX_MASS, np.zeros(3), _AUX_INERTIA * np.eye(3),
-                              np.eye(4)))
+        bodies.append(BodyDef(RACK, _AUX_MASS, np.zeros(3), _AUX_INERTIA * _EYE3,
+                              _EYE4.copy()))
         R = frame_with_z(spec.rack_direction)
         rack_joint = "steering_rack_slider"
         joints.append(JointDef(rack_joint, "prismatic", GROUND, RACK, pose(R), pose(R),
@@ -141,67 +146,79 @@ def MakeTopology(spec):
     strut_bodies = {}
     if not struts:
         joints.append(JointDef(f"{g.name}_floating", "rpy_floating", GROUND, g.name,
-                               pose(p=g.origin), np.eye(4)))
+                               pose(p=g.origin), _EYE4.copy()))
     for link in spec.links:
         P = [hp[n] for n in link.chassis]
         G = [hp[n] for n in link.guided]
         if link.type == "SS":
-            R = frame_with_z(G[0] - P[0])
-            length = np.linalg.norm(G[0] - P[0])
+            r = G[0] - P[0]
+            R = frame_with_z(r)
+            length = math.sqrt(r @ r)
             X_WB = pose(R, P[0])
+            # the parent (ground or rack) is at the world origin at design: X_PF = X_WB
             parent = rack_parent if link.steer else GROUND
-            X_PF = np.linalg.inv(_body_pose0(bodies, parent)) @ X_WB
             bodies.append(_link_body(link, X_WB, {link.chassis[0]: np.zeros(3),
                                                   link.guided[0]: np.array([0, 0, length])}))
             joints.append(JointDef(f"{link.name}_universal", "universal", parent, link.name,
-                                   X_PF, np.eye(4)))
+                                   X_WB.copy(), _EYE4.copy()))
             balls.append(BallDef(f"{link.name}_ball", link.name, link.name,
                                  np.array([0, 0, length]), g.name, G[0] - g.origin))
         elif link.type == "RS":
             R, _ = rs_arm_frame(P[0], P[1], G[0])
             X_WB = pose(R, P[0])
-            p_apex = R.T @ (G[0] - P[0])
+            R_T = R.T
+            p_apex = R_T @ (G[0] - P[0])
             bodies.append(_link_body(link, X_WB, {link.chassis[0]: np.zeros(3),
-                                                  link.chassis[1]: R.T @ (P[1] - P[0]),
+                                                  link.chassis[1]: R_T @ (P[1] - P[0]),
                                                   link.guided[0]: p_apex}))
             joints.append(JointDef(f"{link.name}_revolute", "revolute", GROUND, link.name,
-                                   X_WB, np.eye(4), np.array([1.0, 0, 0])))
+                                   X_WB, _EYE4.copy(), np.array([1.0, 0, 0])))
             balls.append(BallDef(f"{link.name}_ball", link.name, link.name, p_apex,
                                  g.name, G[0] - g.origin))
         else:  # SC
             top, lower, upper = P[0], G[0], G[1]
-            z = (upper - lower) / np.linalg.norm(upper - lower)
+            a = upper - lower
+            z = a / math.sqrt(a @ a)
             R = frame_with_z(z)
             X_WS = pose(R, top)
             on_axis = lower + z * ((top - lower) @ z)      # top mount projected on the axis
             bodies.append(_link_body(link, X_WS, {link.chassis[0]: np.zeros(3)}))
             sleeve = f"{link.name}_sleeve"
-            bodies.append(BodyDef(sleeve, _AUX_MASS, np.zeros(3), _AUX_INERTIA * np.eye(3),
+            bodies.append(BodyDef(sleeve, _AUX_MASS, np.zeros(3), _AUX_INERTIA * _EYE3,
                                   X_WS))
             joints.append(JointDef(f"{link.name}_universal", "universal", GROUND, link.name,
-                                   X_WS, np.eye(4)))
+                                   X_WS, _EYE4.copy()))
             joints.append(JointDef(f"{link.name}_revolute", "revolute", link.name, sleeve,
-                                   np.eye(4), np.eye(4), np.array([0, 0, 1.0])))
+                                   _EYE4.copy(), _EYE4.copy(), np.array([0, 0, 1.0])))
             joints.append(JointDef(f"{link.name}_prismatic", "prismatic", sleeve, g.name,
-                                   np.eye(4), pose(R, on_axis - g.origin),
+                                   _EYE4.copy(), pose(R, on_axis - g.origin),
                                    np.array([0, 0, 1.0])))
             # The cylinder puts the guided body where the top mount lies on its axis.
             carrier.X_WB0 = pose(p=g.origin + (top - on_axis))
             strut_bodies = {"strut": link.name, "sleeve": sleeve}
             # torsional spring normal to the strut: bushing torque stiffness (k, k, 0)
-            mounts.extend(Bushing(f.name, GROUND, X_WS, link.name, np.eye(4),
+            mounts.extend(Bushing(f.name, GROUND, X_WS, link.name, _EYE4.copy(),
                                   torque_stiffness_N_m_per_rad=(f.stiffness, f.stiffness, 0.0))
                           for f in spec.force_elements
                           if f.type == "torsional_spring" and f.link == link.name)
 
+    by_name = {}
+    for b in bodies:
+        by_name.setdefault(b.name, b)
+    R_BW = {}                  # body -> rotation of the world in the body at design
     for f in spec.force_elements:
         if f.type == "torsional_spring":
             continue
-        body = next(b for b in bodies if b.name == f.body)
-        p_BQ = np.linalg.inv(body.X_WB0)[:3, :3] @ (hp[f.point] - body.X_WB0[:3, 3]) \
-            if f.body != g.name else hp[f.point] - g.origin
+        body = by_name[f.body]
+        if f.body != g.name:
+            if f.body not in R_BW:
+                R_BW[f.body] = np.linalg.inv(body.X_WB0)[:3, :3]
+            p_BQ = R_BW[f.body] @ (hp[f.point] - body.X_WB0[:3, 3])
+        else:
+            p_BQ = hp[f.point] - g.origin
         body.points.setdefault(f.point, p_BQ)
-        length = np.linalg.norm(hp[f.point] - hp[f.chassis])
+        r = hp[f.point] - hp[f.chassis]
+        length = math.sqrt(r @ r)
         springs.append(SpringDamper(
             f.name, GROUND, hp[f.chassis].copy(), f.body, p_BQ,
             stiffness_N_per_m=f.stiffness, damping_N_s_per_m=f.damping,
@@ -224,13 +241,10 @@ def _guided_point_names(spec):
     return sorted(names)
 
 
-def _body_pose0(bodies, name):
-    return next(b for b in bodies if b.name == name).X_WB0
-
-
 def _link_body(link, X_WB, points):
     R, p = X_WB[:3, :3], X_WB[:3, 3]
-    return BodyDef(link.name, link.mass, R.T @ (link.com - p), R.T @ link.inertia @ R,
+    R_T = R.T
+    return BodyDef(link.name, link.mass, R_T @ (link.com - p), R_T @ link.inertia @ R,
                    X_WB, points)
 
 
@@ -241,5 +255,5 @@ def _combine(elements):
     I = np.zeros((3, 3))
     for e in elements:
         d = e.com - c
-        I += e.inertia + e.mass * (d @ d * np.eye(3) - np.outer(d, d))
+        I += e.inertia + e.mass * (d @ d * _EYE3 - d[:, None] * d)
     return m, c, I
