@@ -2,7 +2,7 @@
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
-from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
                                     LinearSpringDamper, PrismaticJoint, RevoluteJoint,
                                     RotationalInertia, RpyFloatingJoint,
@@ -16,14 +16,20 @@ __all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
 
 _EYE4 = np.eye(4)
 _EYE4_BYTES = _EYE4.tobytes()
-#: np.allclose(X, I) tolerances (atol 1e-8, rtol 1e-5) per entry of the identity.
-_CLOSE_TO_EYE4 = 1e-8 + 1e-5 * _EYE4
+_EYE4_LIST = _EYE4.ravel().tolist()
+#: np.allclose(X, I4) tolerances (atol 1e-8, rtol 1e-5) per entry of the identity.
+_CLOSE_TO_EYE4 = (1e-8 + 1e-5 * _EYE4).ravel().tolist()
 
 
 def _is_identity(X):
-    """np.allclose(X, I4), with an exact-identity fast path."""
+    """np.allclose(X, I4) for a 4x4 transform (exact identity first, then
+    entry by entry with early exit; NaN is not close)."""
     X = np.asarray(X, float)
-    return X.tobytes() == _EYE4_BYTES or bool((np.abs(X - _EYE4) <= _CLOSE_TO_EYE4).all())
+    if X.tobytes() == _EYE4_BYTES:
+        return True
+    if X.shape != (4, 4):
+        return np.allclose(X, _EYE4)
+    return all(abs(x - e) <= t for x, e, t in zip(X.ravel().tolist(), _EYE4_LIST, _CLOSE_TO_EYE4))
 
 
 def to_rigid_transform(X):
@@ -32,8 +38,8 @@ def to_rigid_transform(X):
 
 
 def _spatial_inertia(body):
-    I = body.I_B
-    rot = RotationalInertia(I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
+    (Ixx, Ixy, Ixz), (_, Iyy, Iyz), (_, _, Izz) = np.asarray(body.I_B, float).tolist()
+    rot = RotationalInertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz)
     return SpatialInertia.MakeFromCentralInertia(body.mass, body.com_B, rot)
 
 
@@ -91,7 +97,6 @@ def MakeSuspensionPlant(spec, time_step=1e-3, gravity=True):
     topology = MakeTopology(spec)
     plant = MultibodyPlant(time_step)
     if time_step > 0:
-        from pydrake.multibody.plant import DiscreteContactApproximation
         plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     with drake_model_errors(spec.source_file):
         AddSuspension(plant, topology)

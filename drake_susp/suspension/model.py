@@ -110,5 +110,5 @@ def MakeSuspensionModel(model, time_step=1e-3):
 def _frozen(a):
     """A read-only float copy of ``a``."""
     a = np.array(a, float)
-    a.flags.writeable = False
+    a.setflags(write=False)
     return a
