@@ -50,11 +50,14 @@ def AddSuspension(plant, topology, model_instance=None):
     if model_instance is None:
         model_instance = plant.AddModelInstance(topology.name)
     bodies = {}
+    body_frames = {}
     for b in topology.bodies:
-        bodies[b.name] = plant.AddRigidBody(b.name, model_instance, _spatial_inertia(b))
+        bodies[b.name] = body = plant.AddRigidBody(b.name, model_instance, _spatial_inertia(b))
+        body_frames[b.name] = body.body_frame()
+    body_frames["world"] = plant.world_frame()
 
     def frame(body_name, X, name):
-        parent = plant.world_frame() if body_name == "world" else bodies[body_name].body_frame()
+        parent = body_frames[body_name]
         if _is_identity(X):
             return parent
         return plant.AddFrame(FixedOffsetFrame(name, parent, to_rigid_transform(X)))
