@@ -2,7 +2,7 @@
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
-from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 from pydrake.multibody.tree import (FixedOffsetFrame, LinearBushingRollPitchYaw,
                                     LinearSpringDamper, PrismaticJoint, RevoluteJoint,
                                     RotationalInertia, RpyFloatingJoint,
@@ -14,14 +14,32 @@ from drake_susp.suspension.topology import MakeTopology
 __all__ = ["AddSuspension", "MakeSuspensionPlant", "to_rigid_transform"]
 
 
+_EYE4 = np.eye(4)
+_EYE4_BYTES = _EYE4.tobytes()
+_EYE4_LIST = _EYE4.ravel().tolist()
+#: np.allclose(X, I4) tolerances (atol 1e-8, rtol 1e-5) per entry of the identity.
+_CLOSE_TO_EYE4 = (1e-8 + 1e-5 * _EYE4).ravel().tolist()
+
+
+def _is_identity(X):
+    """np.allclose(X, I4) for a 4x4 transform (exact identity first, then
+    entry by entry with early exit; NaN is not close)."""
+    X = np.asarray(X, float)
+    if X.tobytes() == _EYE4_BYTES:
+        return True
+    if X.shape != (4, 4):
+        return np.allclose(X, _EYE4)
+    return all(abs(x - e) <= t for x, e, t in zip(X.ravel().tolist(), _EYE4_LIST, _CLOSE_TO_EYE4))
+
+
 def to_rigid_transform(X):
     """4x4 numpy transform -> RigidTransform."""
     return RigidTransform(RotationMatrix(X[:3, :3]), X[:3, 3])
 
 
 def _spatial_inertia(body):
-    I = body.I_B
-    rot = RotationalInertia(I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
+    (Ixx, Ixy, Ixz), (_, Iyy, Iyz), (_, _, Izz) = np.asarray(body.I_B, float).tolist()
+    rot = RotationalInertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz)
     return SpatialInertia.MakeFromCentralInertia(body.mass, body.com_B, rot)
 
 
@@ -32,12 +50,15 @@ def AddSuspension(plant, topology, model_instance=None):
     if model_instance is None:
         model_instance = plant.AddModelInstance(topology.name)
     bodies = {}
+    body_frames = {}
     for b in topology.bodies:
-        bodies[b.name] = plant.AddRigidBody(b.name, model_instance, _spatial_inertia(b))
+        bodies[b.name] = body = plant.AddRigidBody(b.name, model_instance, _spatial_inertia(b))
+        body_frames[b.name] = body.body_frame()
+    body_frames["world"] = plant.world_frame()
 
     def frame(body_name, X, name):
-        parent = plant.world_frame() if body_name == "world" else bodies[body_name].body_frame()
-        if np.allclose(X, np.eye(4)):
+        parent = body_frames[body_name]
+        if _is_identity(X):
             return parent
         return plant.AddFrame(FixedOffsetFrame(name, parent, to_rigid_transform(X)))
 
@@ -79,7 +100,6 @@ def MakeSuspensionPlant(spec, time_step=1e-3, gravity=True):
     topology = MakeTopology(spec)
     plant = MultibodyPlant(time_step)
     if time_step > 0:
-        from pydrake.multibody.plant import DiscreteContactApproximation
         plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     with drake_model_errors(spec.source_file):
         AddSuspension(plant, topology)
