@@ -50,17 +50,19 @@ def frame_with_z(z, x_hint=None):
 
 
 def rotation_between(a, b):
-    """The smallest rotation taking direction ``a`` onto direction ``b``."""
-    a = np.asarray(a, float) / np.linalg.norm(a)
-    b = np.asarray(b, float) / np.linalg.norm(b)
-    v = np.cross(a, b)
-    c = a @ b
-    if np.linalg.norm(v) < 1e-12:
+    """The smallest rotation taking direction ``a`` onto direction ``b``:
+    I + [v]x + [v]x^2 / (1 + c) with v = a x b, c = a . b (unit a, b)."""
+    a, _ = _unit(np.asarray(a, float))
+    b, _ = _unit(np.asarray(b, float))
+    v = np.array(_cross(a, b))
+    c = np.array(a) @ np.array(b)
+    if math.sqrt(v @ v) < 1e-12:
         if c > 0:
             return np.eye(3)
         R = frame_with_z(a)
         return R @ np.diag([1.0, -1.0, -1.0]) @ R.T   # half turn about a normal
-    V = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    v0, v1, v2 = v.tolist()
+    V = np.array([[0.0, -v2, v1], [v2, 0.0, -v0], [-v1, v0, 0.0]])
     return np.eye(3) + V + V @ V / (1 + c)
 
 

@@ -120,6 +120,7 @@ def axes_matrix(axes, side):
     when the mapping is not a signed permutation.  A reflection (det -1) is
     accepted: some papers use left-handed axes."""
     T = np.zeros((3, 3))
+    rows = set()
     for col, key in enumerate("xyz"):
         word = axes.get(key)
         if not isinstance(word, str):
@@ -135,7 +136,8 @@ def axes_matrix(axes, side):
                              f"{sorted(_DIRECTIONS) + ['outboard', 'inboard']}")
         row, sign = _DIRECTIONS[word]
         T[row, col] = sign
-    if not np.allclose(np.abs(T).sum(axis=0), 1) or not np.allclose(np.abs(T).sum(axis=1), 1):
+        rows.add(row)
+    if len(rows) != 3:      # one entry per column: a signed permutation iff the rows differ
         raise ValueError(f"axes {axes} do not span x, y and z once each")
     return T
 

@@ -17,7 +17,9 @@ one inheritance key, ``extends`` (``base``, the key of older vehicle files,
 is accepted as an alias).
 """
 
+import os
 import re
+import stat
 from importlib import resources
 from pathlib import Path
 
@@ -183,42 +185,48 @@ def _fast_parse(text, max_depth):
     nesting, malformed YAML, several documents), which the full route then
     handles with its exact messages."""
     loader = _Loader(text)
+    get_event = loader.get_event
+    scalar, mapping, sequence = yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent
+    ends = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
+    skip = (yaml.StreamStartEvent, yaml.DocumentEndEvent)
+    no_key, number_start, words, resolvers = _NO_KEY, _NUMBER_START, _WORDS, _RESOLVERS
+    decimal_float, decimal_int = _DECIMAL_FLOAT, _DECIMAL_INT
     try:
-        stack = []          # [container, pending key or _NO_KEY, seen keys]
+        stack = []          # [container, pending key or no_key]
         root = None
         documents = 0
         while True:
-            event = loader.get_event()
+            event = get_event()
             kind = type(event)
-            if kind is yaml.ScalarEvent:
+            if kind is scalar:
                 if event.anchor is not None:
                     raise _Fallback
+                value = event.value
                 if event.tag is None and event.implicit[0]:
-                    value = event.value
                     first = value[:1]
-                    if first in _NUMBER_START:
-                        if _DECIMAL_FLOAT(value):
+                    if first in number_start:
+                        if decimal_float(value):
                             value = float(value)
-                        elif _DECIMAL_INT(value):
+                        elif decimal_int(value):
                             value = int(value)
                         else:
                             value = _plain(value, loader)
                     elif first.isalpha() and first.isascii():
-                        value = _WORDS.get(value, value)
-                    elif first in _RESOLVERS:
+                        value = words.get(value, value)
+                    elif first in resolvers:
                         value = _plain(value, loader)
-                elif event.tag in (None, "!"):
-                    value = event.value
-                else:
+                elif event.tag is not None and event.tag != "!":
                     raise _Fallback
-            elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+            elif kind is mapping or kind is sequence:
                 if event.anchor is not None or event.tag not in _DEFAULT_TAGS \
                         or len(stack) >= max_depth:
                     raise _Fallback
-                stack.append([{} if kind is yaml.MappingStartEvent else [], _NO_KEY, None])
+                stack.append([{} if kind is mapping else [], no_key])
                 continue
-            elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+            elif kind in ends:
                 value = stack.pop()[0]
+            elif kind in skip:
+                continue
             elif kind is yaml.DocumentStartEvent:
                 documents += 1
                 if documents > 1:
@@ -226,8 +234,6 @@ def _fast_parse(text, max_depth):
                 continue
             elif kind is yaml.StreamEndEvent:
                 return root
-            elif kind is yaml.StreamStartEvent or kind is yaml.DocumentEndEvent:
-                continue
             else:
                 raise _Fallback
             if not stack:
@@ -237,13 +243,13 @@ def _fast_parse(text, max_depth):
             container = top[0]
             if type(container) is list:
                 container.append(value)
-            elif top[1] is _NO_KEY:
-                if kind is not yaml.ScalarEvent or value == "<<" or value in container:
+            elif top[1] is no_key:
+                if kind is not scalar or value == "<<" or value in container:
                     raise _Fallback
                 top[1] = value
             else:
                 container[top[1]] = value
-                top[1] = _NO_KEY
+                top[1] = no_key
     except _Fallback:
         raise
     except Exception:
@@ -279,7 +285,11 @@ def read_yaml(path, max_bytes=MAX_BYTES, max_depth=MAX_DEPTH):
     """Read the data file ``path``: a mapping at top level, or one
     SuspensionDataError naming the file (and the line where known)."""
     path = Path(path)
-    if path.exists() and not path.is_file():
+    try:
+        regular = stat.S_ISREG(os.stat(path).st_mode)
+    except OSError:
+        regular = True      # missing or unreadable: open() below names the reason
+    if not regular:
         raise SuspensionDataError(path, "file", "not a regular file (a directory, device or "
                                   "pipe); give a YAML data file")
     try:
@@ -358,17 +368,20 @@ def read_with_extends(path, kind):
     files of ``kind``; cycles and chains longer than MAX_EXTENDS are
     refused."""
     chain = []
-    seen = set()
+    seen = set()            # resolved paths, filled once a file extends another
     while True:
         path = Path(path)
-        key = path.resolve()
-        if key in seen:
-            raise SuspensionDataError(chain[-1][0], INHERIT_KEY,
-                                      f"{path.name} extends itself (a cycle)")
-        if len(chain) >= MAX_EXTENDS:
-            raise SuspensionDataError(chain[-1][0], INHERIT_KEY, f"more than {MAX_EXTENDS} "
-                                      "files extend each other")
-        seen.add(key)
+        if chain:
+            if not seen:
+                seen.add(chain[0][0].resolve())
+            key = path.resolve()
+            if key in seen:
+                raise SuspensionDataError(chain[-1][0], INHERIT_KEY,
+                                          f"{path.name} extends itself (a cycle)")
+            if len(chain) >= MAX_EXTENDS:
+                raise SuspensionDataError(chain[-1][0], INHERIT_KEY, f"more than "
+                                          f"{MAX_EXTENDS} files extend each other")
+            seen.add(key)
         raw = read_yaml(path)
         chain.append((path, raw))
         target, used = inherit_target(raw, path)

@@ -192,9 +192,9 @@ def parse_bushings(p, raw, links):
         kr = p.vector(p.require(b, "rotational_stiffness", where),
                       f"{where}.rotational_stiffness", 3, "torsional_stiffness", kr_unit) * kr_unit
         for name, k in (("translational_stiffness", kt), ("rotational_stiffness", kr)):
-            if np.any(k < 0):
+            if k.min() < 0:
                 p.fail(f"{where}.{name}", "stiffness must not be negative")
-        if np.any(kt <= 0):
+        if kt.min() <= 0:
             p.fail(f"{where}.translational_stiffness", "must be positive on every axis "
                    "(a rigid direction is a large stiffness)")
         name = p.text(b["name"], f"{where}.name") if "name" in b else f"{link}_{point}_bushing"

@@ -5,6 +5,7 @@ inertia is converted here, once, to SI in ISO 8855 axes.  Every problem is
 reported as one :class:`SuspensionDataError` naming the file and the field.
 """
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -116,7 +117,7 @@ class _Parser(Checker):
 
     def __init__(self, path, raw, side=None):
         super().__init__(Path(path))
-        self.path = Path(path)
+        self.path = self.source
         self.raw = raw
         self.mapping(raw, "")
         units = raw.get("units")
@@ -228,10 +229,15 @@ class _Parser(Checker):
             return R @ I_ref @ R.T
         self.fail(f"{where}.frame", f"'{frame}' is not one of ['rod', 'reference_direction']")
 
-    def check_inertia(self, I, where):
-        ev = np.linalg.eigvalsh(I)
-        if ev.min() < 0 or ev.sum() - 2 * ev.max() < -1e-9 * max(ev.sum(), 1e-12):
-            self.fail(where, f"not a physical inertia (principal moments {ev})")
+    def check_inertias(self, items):
+        """Each (I, where) of ``items`` must be a physical inertia: principal
+        moments non-negative and obeying the triangle inequality (one
+        eigenvalue call for all)."""
+        if not items:
+            return
+        for ev, (_, where) in zip(np.linalg.eigvalsh(np.array([I for I, _ in items])), items):
+            if ev.min() < 0 or ev.sum() - 2 * ev.max() < -1e-9 * max(ev.sum(), 1e-12):
+                self.fail(where, f"not a physical inertia (principal moments {ev})")
 
     # -- sections --------------------------------------------------------
     def parse(self):
@@ -251,8 +257,12 @@ class _Parser(Checker):
         self.mapping(hp, "hardpoints", example="name: [x, y, z]")
         if not hp:
             self.fail("hardpoints", "expected a non-empty mapping of name: [x, y, z]")
-        self.source_points = {k: self.vector(v, f"hardpoints.{k}") for k, v in hp.items()}
-        self.points = {k: self.to_iso(v) for k, v in self.source_points.items()}
+        for k, v in hp.items():
+            self.numbers(v, f"hardpoints.{k}", 3, "length", self.scale)
+        source = np.array(list(hp.values()), float).reshape(-1, 3)
+        iso = source @ self.T.T * self.scale    # T is a signed permutation: exact
+        self.source_points = dict(zip(hp, source))
+        self.points = dict(zip(hp, iso))
         guided = self.guided_body(self.require(raw, "guided_body", ""))
         sides = sorted(w.side for w in guided.wheels)
         if (len(sides) != 1) if template == "independent" else (sides != ["left", "right"]):
@@ -268,9 +278,9 @@ class _Parser(Checker):
             self.check_keys(steering, {"rack_direction"}, "steering")
             rack = self.direction(self.require(steering, "rack_direction", "steering"),
                                   "steering.rack_direction")
-            if np.linalg.norm(rack) < 1e-12:
+            if _norm(rack) < 1e-12:
                 self.fail("steering.rack_direction", "zero vector")
-            rack = rack / np.linalg.norm(rack)
+            rack = rack / _norm(rack)
         if any(l.steer for l in links) and rack is None:
             self.fail("steering.rack_direction", "missing although a link has steer: true")
         source = raw.get("source") or {}
@@ -341,15 +351,15 @@ class _Parser(Checker):
             a = parse_alignment(self, w, ww, sigma)
             if a is None:
                 a = self.direction(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
-            if np.linalg.norm(a) < 1e-12:
+            if _norm(a) < 1e-12:
                 self.fail(f"{ww}.spin_axis", "zero vector")
-            a = a / np.linalg.norm(a)
+            a = a / _norm(a)
             if sigma * a[1] <= 0:
                 self.fail(f"{ww}.spin_axis", "must point outboard")
             r = self.number(self.require(w, "loaded_radius", ww), f"{ww}.loaded_radius",
                             "length", self.scale, positive=True)
             wheels.append(Wheel(side, sigma, c_name, self.points[c_name], a, r))
-        masses = []
+        masses, inertias = [], []
         raw_masses = self.sequence(self.require(g, "mass_elements", where),
                                    f"{where}.mass_elements", what="mass elements")
         for i, m in enumerate(raw_masses):
@@ -358,11 +368,12 @@ class _Parser(Checker):
             mass = self.number(self.require(m, "mass", mw), f"{mw}.mass", "mass", positive=True)
             com = self.point_ref(self.require(m, "com", mw), f"{mw}.com")
             I = self.inertia(self.require(m, "inertia", mw), f"{mw}.inertia")
-            self.check_inertia(I, f"{mw}.inertia")
+            inertias.append((I, f"{mw}.inertia"))
             mname = self.text(m["name"], f"{mw}.name") if "name" in m else f"mass{i}"
             masses.append(MassElement(mname, mass, com, I))
         if not masses:
             self.fail(f"{where}.mass_elements", "empty")
+        self.check_inertias(inertias)
         kingpin = None
         if g.get("kingpin") is not None:
             k = g["kingpin"]
@@ -381,7 +392,7 @@ class _Parser(Checker):
 
     def links(self, raw_links, guided):
         self.sequence(raw_links, "links", nonempty=True, what="links")
-        links, names = [], {guided.name, "ground"}
+        links, names, inertias = [], {guided.name, "ground"}, []
         for i, l in enumerate(raw_links):
             where = f"links[{i}]"
             self.check_keys(l, _LINK_KEYS, where)
@@ -398,7 +409,7 @@ class _Parser(Checker):
             P = [self.points[n] for n in chassis]
             G = [self.points[n] for n in guided_pts]
             if kind == "RS":
-                if np.linalg.norm(P[1] - P[0]) < _MIN_LINK_LENGTH:
+                if _norm(P[1] - P[0]) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.chassis", "the two axis points coincide (zero-length axis)")
                 R_arm, length = rs_arm_frame(P[0], P[1], G[0])
                 if length < _MIN_LINK_LENGTH:
@@ -408,22 +419,22 @@ class _Parser(Checker):
                 default_com = (P[0] + P[1] + G[0]) / 3
             elif kind == "SC":
                 axis = G[1] - G[0]
-                if np.linalg.norm(axis) < _MIN_LINK_LENGTH:
+                if _norm(axis) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.guided", "the two strut-axis points coincide")
-                length = np.linalg.norm(P[0] - G[0])
+                length = _norm(P[0] - G[0])
                 rod_frame = frame_with_z(P[0] - G[0]) if length > 0 else None
                 default_com = (P[0] + G[1]) / 2
-                u = axis / np.linalg.norm(axis)
+                u = axis / _norm(axis)
                 off = P[0] - G[0] - u * ((P[0] - G[0]) @ u)
-                if np.linalg.norm(off) > _MAX_STRUT_OFFSET:
+                if _norm(off) > _MAX_STRUT_OFFSET:
                     self.fail(f"{where}.chassis", f"top mount {chassis[0]} lies "
-                              f"{np.linalg.norm(off) * 1e3:.3f} mm off the strut axis "
+                              f"{_norm(off) * 1e3:.3f} mm off the strut axis "
                               f"{guided_pts[0]}-{guided_pts[1]} (tolerance "
                               f"{_MAX_STRUT_OFFSET * 1e3:g} mm)")
                 if any(x.type == "SC" for x in links):
                     self.fail(f"{where}.type", "the template takes one SC strut")
             else:
-                length = np.linalg.norm(G[0] - P[0])
+                length = _norm(G[0] - P[0])
                 rod_frame = frame_with_z(G[0] - P[0]) if length > 0 else None
                 default_com = (P[0] + G[0]) / 2
             if length < _MIN_LINK_LENGTH:
@@ -433,7 +444,7 @@ class _Parser(Checker):
                                positive=True)
             com = self.point_ref(l["com"], f"{where}.com") if "com" in l else default_com
             I = self.inertia(self.require(l, "inertia", where), f"{where}.inertia", rod_frame)
-            self.check_inertia(I, f"{where}.inertia")
+            inertias.append((I, f"{where}.inertia"))
             steer = self.flag(l.get("steer", False), f"{where}.steer")
             if steer and kind != "SS":
                 self.fail(f"{where}.steer", "only an SS rod can sit on the steering rack")
@@ -442,6 +453,7 @@ class _Parser(Checker):
                 self.fail(f"{where}.top_mount", "only 'universal' is supported (a spherical "
                           "top mount leaves the strut spin as a passive mobility)")
             links.append(Link(name, kind, chassis, guided_pts, mass, com, I, steer, top))
+        self.check_inertias(inertias)
         return links
 
     def _names(self, value, where, n, kind):
@@ -491,10 +503,15 @@ class _Parser(Checker):
                 c = self.number(self.require(f, "damping", where), f"{where}.damping",
                                 "damping", self.unit_scale["damping"], nonnegative=True,
                                 unit_text=self.units["damping"])
-            if np.linalg.norm(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
+            if _norm(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
                 self.fail(where, "zero length between its end points")
             out.append(ForceElement(name, kind, chassis, body, point, None, k, L0, c))
         return out
+
+
+def _norm(v):
+    """Euclidean norm of a 3-vector (as np.linalg.norm computes it)."""
+    return math.sqrt(v @ v)
 
 
 def _tensor(t):

@@ -36,11 +36,12 @@ class SuspensionModel:
     def __init__(self, spec, plant, balls, springs, body_points, q_design, route):
         self.spec = spec
         self.plant = plant
-        self.balls = tuple(BallDef(b.name, b.link, b.body_A, _frozen(b.p_AP), b.body_B,
-                                   _frozen(b.p_BQ)) for b in balls)
+        ends = _frozen_rows([p for b in balls for p in (b.p_AP, b.p_BQ)])
+        self.balls = tuple(BallDef(b.name, b.link, b.body_A, ends[2 * i], b.body_B,
+                                   ends[2 * i + 1]) for i, b in enumerate(balls))
         self.springs = tuple(springs)
         self.body_points = MappingProxyType({
-            body: MappingProxyType({n: _frozen(p) for n, p in pts.items()})
+            body: MappingProxyType(dict(zip(pts, _frozen_rows(list(pts.values())))))
             for body, pts in body_points.items()})
         self.guided = spec.guided.name
         self.carrier_points = self.body_points[self.guided]
@@ -105,6 +106,14 @@ def MakeSuspensionModel(model, time_step=1e-3):
     body_points = {b.name: dict(b.points) for b in topology.bodies}
     return SuspensionModel(spec, plant, topology.balls, topology.springs, body_points,
                            np.zeros(plant.num_positions()), "builder")
+
+
+def _frozen_rows(points):
+    """Read-only float copies of the 3-vectors ``points``: the rows of one
+    read-only array (views cannot be made writeable)."""
+    a = np.array(points, float).reshape(-1, 3)
+    a.setflags(write=False)
+    return list(a)
 
 
 def _frozen(a):
