@@ -185,7 +185,11 @@ def parse_bushings(p, raw, links):
         frame = p.text(b.get("frame", "link"), f"{where}.frame", choices=("link", "chassis"))
         if frame not in ("link", "chassis"):
             p.fail(f"{where}.frame", f"'{frame}' is not 'link' or 'chassis'")
-        R = link_frame(l, p.points) if frame == "link" else np.eye(3)
+        if frame == "link":
+            frames = getattr(p, "link_frames", {})
+            R = frames[link] if link in frames else link_frame(l, p.points)
+        else:
+            R = np.eye(3)
         k_unit, kr_unit = p.unit_scale["stiffness"], p.unit_scale["torsional_stiffness"]
         kt = p.vector(p.require(b, "translational_stiffness", where),
                       f"{where}.translational_stiffness", 3, "stiffness", k_unit) * k_unit

@@ -393,6 +393,7 @@ class _Parser(Checker):
     def links(self, raw_links, guided):
         self.sequence(raw_links, "links", nonempty=True, what="links")
         links, names, inertias = [], {guided.name, "ground"}, []
+        self.link_frames = {}
         for i, l in enumerate(raw_links):
             where = f"links[{i}]"
             self.check_keys(l, _LINK_KEYS, where)
@@ -453,6 +454,8 @@ class _Parser(Checker):
                 self.fail(f"{where}.top_mount", "only 'universal' is supported (a spherical "
                           "top mount leaves the strut spin as a passive mobility)")
             links.append(Link(name, kind, chassis, guided_pts, mass, com, I, steer, top))
+            if kind != "SC":     # the frame extras.link_frame defines, kept for the bushings
+                self.link_frames[name] = rod_frame
         self.check_inertias(inertias)
         return links
 
