@@ -285,7 +285,7 @@ def _build_times(reps, missed):
     path = resolve_model_path("five_link")
     var = [parse_variable(spec, "upper_front_chassis.x"), parse_variable(spec, "tierod_chassis.z")]
     delta = np.array([1e-3, -2e-3])
-    k = max(reps, 20)
+    k = max(reps, 50)
     full, parse, fast_yaml, variant, minimal = _best_interleaved(
         [lambda: MakeSuspensionModel("five_link"),
          lambda: load_suspension("five_link"),
@@ -293,20 +293,15 @@ def _build_times(reps, missed):
          lambda: MakeSuspensionModel(VariantSpec(spec, var, delta)),
          lambda: MinimalClosure(VariantSpec(spec, var, delta))], k)
     print()
-    print(f"Model build from a data file (five_link, best of {k}):")
-    print(f"  load_suspension + MakeSuspensionModel (YAML parse + plant)  {full * 1e3:7.3f} ms")
-    print(f"    of which load_suspension                                 {parse * 1e3:7.3f} ms"
-          f"  (the YAML text alone with the C parser: {fast_yaml * 1e3:.3f} ms)")
-    ok = variant * 1e3 <= TARGET_BUILD_MS
-    print(f"  variant of the parsed file + MakeSuspensionModel (plant)    {variant * 1e3:7.3f} ms"
+    print(f"Model build from a data file (five_link, best of {k}, interleaved):")
+    ok = full * 1e3 <= TARGET_BUILD_MS
+    print(f"  cold: load_suspension + MakeSuspensionModel (YAML + plant)  {full * 1e3:7.3f} ms"
           f"   target <= {TARGET_BUILD_MS:g} ms  {'PASS' if ok else 'FAIL'}")
+    print(f"    of which load_suspension                                 {parse * 1e3:7.3f} ms"
+          f"  (PyYAML's own CSafeLoader on the text alone: {fast_yaml * 1e3:.3f} ms)")
+    print(f"  variant of the parsed file + MakeSuspensionModel (plant)    {variant * 1e3:7.3f} ms")
     print(f"  variant + batched closure only (no plant; DOE, optimiser)   {minimal * 1e3:7.3f} ms")
     if not ok:
-        missed.append(f"variant build {variant * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms")
-    if full * 1e3 > TARGET_BUILD_MS:
-        # Issue 11 asks for the build from a data file: the cold build is that target too.
-        print(f"  cold build from the file {full * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms: FAIL "
-              "(after the C parser, the safe loader's per-field schema checks dominate)")
         missed.append(f"cold build {full * 1e3:.2f} ms > {TARGET_BUILD_MS:g} ms")
 
 
