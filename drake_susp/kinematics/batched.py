@@ -73,6 +73,15 @@ def _cross(a, b, axis=-1):
     return out
 
 
+_ROLL1, _ROLL2 = np.array([1, 2, 0]), np.array([2, 0, 1])
+
+
+def _cross_axis1(a, b):
+    """a x b along axis 1 of (N, 3, m) stacks (four takes: the fewest numpy
+    calls for stacks of a few vectors per point)."""
+    return a.take(_ROLL1, 1) * b.take(_ROLL2, 1) - a.take(_ROLL2, 1) * b.take(_ROLL1, 1)
+
+
 def _cols(x, y, z):
     """The (N, 3) array with columns x, y, z (np.stack(axis=1) with less
     overhead)."""
@@ -372,18 +381,14 @@ class MinimalClosure:
         m = self.m
         RCc = RC[:, :, :m]
         d = RCc + p[:, :, None] - self.A
-        n = _norm(d, axis=1)                             # (N, m)
+        n = np.sqrt(np.einsum("nim,nim->nm", d, d))      # (N, m); einsum: no conjugate
         F = np.empty((N, 6), dt)
         F[:, :m] = n - self.l
         J = np.empty((N, 6, 6), dt) if jacobian else None
         if jacobian:
             dh = d / n[:, None, :]
             J[:, :m, :3] = dh.transpose(0, 2, 1)
-            a0, a1, a2 = RCc[:, 0], RCc[:, 1], RCc[:, 2]       # RCc x dh, row by row
-            b0, b1, b2 = dh[:, 0], dh[:, 1], dh[:, 2]
-            J[:, :m, 3] = a1 * b2 - a2 * b1
-            J[:, :m, 4] = a2 * b0 - a0 * b2
-            J[:, :m, 5] = a0 * b1 - a1 * b0
+            J[:, :m, 3:] = _cross_axis1(RCc, dh).transpose(0, 2, 1)
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
@@ -567,7 +572,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
         vn, xn = (np.zeros(_NODES, int), nodes) if V == 1 else \
             (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
-                                                           targets_of(xn, vn), tol)
+                                                           targets_of(xn, vn), tol, exact=False)
         if np.all(ok):
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
             # T_k at the points times the inverse of the nodes' (constant)

@@ -407,18 +407,14 @@ def _rate_columns(raw, spec, model, C, s):
     springs = [sp.name for sp in model.springs if sp.is_spring]
     if not springs or s is None:
         return {}
-    s_unique, inverse = np.unique(s, return_inverse=True)
+    d_ds = _gradient_stencil(s)
     load = np.zeros(len(s))
     rate = np.zeros(len(s))
     for name in springs:
         f = elements[name]
         force = f.stiffness * (raw[f"len_{name}"] - f.free_length)     # tension positive
         MR = raw[f"rate_{name}"]
-        dMR = np.full(len(s), np.nan)
-        if len(s_unique) > 2:
-            MR_unique = np.zeros(len(s_unique))
-            MR_unique[inverse] = MR
-            dMR = np.gradient(MR_unique, s_unique, edge_order=2)[inverse]
+        dMR = d_ds(MR)
         load += force * MR
         rate += km.wheel_rate(f.stiffness, MR, force, dMR)
     cols = {"wheel_load_N": load, "wheel_rate_N_per_mm": rate * 1e-3}
@@ -428,6 +424,46 @@ def _rate_columns(raw, spec, model, C, s):
     track = 2.0 * np.abs(C[:, 1])
     cols["roll_stiffness_Nm_per_deg"] = km.roll_stiffness(track, rate) * np.pi / 180.0
     return cols
+
+
+def _gradient_stencil(s):
+    """d/ds over the distinct values of the sweep parameters ``s`` (N,):
+    the function y (N,) -> np.gradient(y at the sorted distinct s, those s,
+    edge_order=2) read back at every point (a repeated s takes the value of
+    its last occurrence), all nan with fewer than three distinct values.
+    numpy's non-uniform formulas, written as three neighbours and weights
+    per point (np.unique and np.gradient cost ten times more on a sweep)."""
+    n = len(s)
+    order = np.argsort(s, kind="stable")
+    ss = s[order]
+    new = np.empty(n, bool)                   # ss[j] starts a new distinct value
+    new[0] = True
+    np.not_equal(ss[1:], ss[:-1], out=new[1:])
+    last = np.flatnonzero(np.append(new[1:], True))    # last of each group in ss
+    m = len(last)
+    if m < 3:
+        return lambda y: np.full(n, np.nan)
+    x = ss[last]
+    rep = order[last]                          # the point each distinct value is read from
+    h = x[1:] - x[:-1]
+    w = np.empty((m, 3))
+    nbr = np.empty((m, 3), int)
+    dx1, dx2 = h[:-1], h[1:]
+    w[1:-1, 0] = -dx2 / (dx1 * (dx1 + dx2))
+    w[1:-1, 1] = (dx2 - dx1) / (dx1 * dx2)
+    w[1:-1, 2] = dx1 / (dx2 * (dx1 + dx2))
+    nbr[1:-1] = np.arange(m - 2)[:, None] + np.arange(3)
+    dx1, dx2 = h[0], h[1]
+    w[0] = (-(2.0 * dx1 + dx2) / (dx1 * (dx1 + dx2)), (dx1 + dx2) / (dx1 * dx2),
+            -dx1 / (dx2 * (dx1 + dx2)))
+    dx1, dx2 = h[-2], h[-1]
+    w[-1] = (dx2 / (dx1 * (dx1 + dx2)), -(dx2 + dx1) / (dx1 * dx2),
+             (2.0 * dx2 + dx1) / (dx2 * (dx1 + dx2)))
+    nbr[0], nbr[-1] = (0, 1, 2), (m - 3, m - 2, m - 1)
+    group = np.empty(n, int)                   # distinct-value index of every point
+    group[order] = np.cumsum(new) - 1
+    idx, w = rep[nbr[group]], w[group]
+    return lambda y: w[:, 0] * y[idx[:, 0]] + w[:, 1] * y[idx[:, 1]] + w[:, 2] * y[idx[:, 2]]
 
 
 def _axle_columns(raw, wheels, mode=None, ref=0):
