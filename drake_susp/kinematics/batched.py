@@ -132,17 +132,19 @@ _SKEW[1, 2], _SKEW[1, 6] = 1.0, -1.0
 _SKEW[2, 3], _SKEW[2, 1] = 1.0, -1.0
 
 
-#: Series coefficients of sin(th)/th and (1 - cos(th))/th^2, one row each.
-_SERIES = np.array([[1.0, 0.5], [1 / 6, 1 / 24], [1 / 120, 1 / 720], [5040.0, 40320.0]])[:, :, None]
+#: Series coefficients of sin(th)/th and (1 - cos(th))/th^2, one row each:
+#: 1 - th2 (1/3! - th2 (1/5! - th2 (1/7! - th2/9!))), and 1/2! - th2 (1/4! ...).
+_SERIES = (1.0 / np.array([[1.0, 2.0], [6.0, 24.0], [120.0, 720.0], [5040.0, 40320.0],
+                           [362880.0, 3628800.0]]))[:, :, None]
 
 
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
-    th2 = _dot(dth, dth)
-    if th2.real.max() < 2.5e-3:
-        # |dth| < 0.05: the series to th^6 is exact to 1e-16
-        # a = 1 - th2 (1/6 - th2 (1/120 - th2/5040)), b = 0.5 - th2 (1/24 - ...): both at once
-        a, b = _SERIES[0] - th2 * (_SERIES[1] - th2 * (_SERIES[2] - th2 / _SERIES[3]))
+    th2 = np.einsum("ni,ni->n", dth, dth)                # no conjugate: complex-step safe
+    if th2.real.max() < 1e-2:
+        # |dth| < 0.1: the series to th^8 is exact to 1e-17; a and b at once
+        c = _SERIES
+        a, b = c[0] - th2 * (c[1] - th2 * (c[2] - th2 * (c[3] - th2 * c[4])))
     else:
         small = th2.real < 1e-8
         th = np.sqrt(np.where(small, 1.0, th2))

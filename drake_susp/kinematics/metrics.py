@@ -192,7 +192,7 @@ def downward_in_plane(a_hat):
     ``a_hat`` is vertical.
     """
     a = _vec(a_hat, "a_hat")
-    p = _Z - _dot(a, _Z)[..., None] * a
+    p = _Z - a[..., 2:] * a                          # z - (z.a) a
     return -_unit(p)
 
 
@@ -216,8 +216,10 @@ def heading(a_hat, sigma):
     Horizontal, points forward (+X) for an unsteered wheel on either side.
     """
     a = _vec(a_hat, "a_hat")
-    s = _sigma(sigma)
-    return np.asarray(s)[..., None] * _unit(_cross(a, _Z))
+    s = np.asarray(_sigma(sigma))[..., None]
+    axz = np.zeros(a.shape, a.dtype)                 # a x z = (a_y, -a_x, 0)
+    axz[..., 0], axz[..., 1] = a[..., 1], -a[..., 0]
+    return s * _unit(axz)
 
 
 def horizontal_spin_axis(a_hat):
@@ -484,8 +486,8 @@ def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
     da = _vec(da_ds, "da_ds")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    p = _Z - _dot(a, _Z)[..., None] * a
-    dp = -da[..., 2][..., None] * a - a[..., 2][..., None] * da
+    p = _Z - a[..., 2:] * a
+    dp = -da[..., 2:] * a - a[..., 2:] * da
     n = _norm(p)[..., None]
     u = p / n
     d, dd = -u, -(dp - u * _dot(u, dp)[..., None]) / n
