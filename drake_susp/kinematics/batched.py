@@ -437,14 +437,12 @@ class MinimalClosure:
         return b
 
     # -- solution -------------------------------------------------------
-    def newton(self, p, R, targets, tol, max_iter=_MAX_NEWTON, exact=True):
+    def newton(self, p, R, targets, tol, max_iter=_MAX_NEWTON):
         """Batched Newton from the guesses (p, R).  Returns (p, R, F, J,
-        Jinv, converged mask, iterations) with F and J at the returned poses.
-        Jinv is J's inverse, or (``exact`` False, after a last step below
-        1e-10 m/rad) the previous one: solve with :func:`lsolve`, which
-        refines it to the current J."""
+        Jinv, converged mask, iterations) with F and J at the returned poses
+        and Jinv J's inverse (the steps are LU solves; the one inverse is
+        taken at the end)."""
         F, J = self.evaluate(p, R, targets)
-        Jinv = None
         it = 0
         # complex step: one more iteration once the real part has converged,
         # which converges the (linear) imaginary part too
@@ -453,20 +451,16 @@ class MinimalClosure:
             done = _absmax(F) < tol or it == max_iter
             if done and extra and it < max_iter:
                 extra, done = 0, False
-            if Jinv is None or not done:
-                try:
-                    Jinv = np.linalg.inv(J)
-                except np.linalg.LinAlgError:
-                    return p, R, F, J, None, np.zeros(len(p), bool), it
-            if done:
-                return p, R, F, J, Jinv, _converged(F, tol), it
-            dx = -_matvec(Jinv, F)
+            try:
+                if done:
+                    return p, R, F, J, np.linalg.inv(J), _converged(F, tol), it
+                dx = -np.linalg.solve(J, F[:, :, None])[:, :, 0]
+            except np.linalg.LinAlgError:
+                return p, R, F, J, None, np.zeros(len(p), bool), it
             p = p + dx[:, :3]
             R = _exp_left(dx[:, 3:], R)
             it += 1
             F, J = self.evaluate(p, R, targets)
-            if exact or np.max(np.abs(dx.real)) >= 1e-10:
-                Jinv = None
 
     def assemble(self, p0, R0, tol=1e-13):
         """Design pose from a guess (p0, R0): Newton on the closures with the
@@ -574,7 +568,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
         vn, xn = (np.zeros(_NODES, int), nodes) if V == 1 else \
             (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
-                                                           targets_of(xn, vn), tol, exact=False)
+                                                           targets_of(xn, vn), tol)
         if np.all(ok):
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
             # T_k at the points times the inverse of the nodes' (constant)
@@ -588,8 +582,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     cl = closure.take(vidx)
     if p_guess is None:
         p_guess, R_guess = taylor(x_all, vidx)
-        p, R, F, J, Jinv, ok, it = cl.newton(p_guess, R_guess, targets_of(x_all, vidx), tol,
-                                             exact=not real)
+        p, R, F, J, Jinv, ok, it = cl.newton(p_guess, R_guess, targets_of(x_all, vidx), tol)
     else:
         p, R, F, J, Jinv, ok, it = _chord_newton(cl, p_guess, R_guess,
                                                  targets_of(x_all, vidx), tol, Jinv_guess)
@@ -647,7 +640,7 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     # quality of the interpolated inverse, sampled (it varies smoothly)
     k = np.append(np.arange(0, len(J), 7), len(J) - 1)
     if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
-        return closure.newton(p, R, targets, tol, max_iter, exact=True)
+        return closure.newton(p, R, targets, tol, max_iter)
     it = 0
     while True:
         if _absmax(F) < tol or it == max_iter:
@@ -863,11 +856,11 @@ def _steer_twist(sol):
     wheel travel held if there is no spring."""
     c = sol.closure
     N = len(sol.s)
-    b = np.zeros((N, 6), dtype=sol.p.dtype)
-    # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
+    b = np.zeros((N, 6), dtype=sol.J.dtype)
+    # d(row)/d(rack) of the steer rod rows: the chassis end moves along the
+    # rack; the rod's unit direction is the translational part of its J row
     for i in c.steer_rows:
-        d = _rotv(sol.R, c.C[..., i]) + sol.p - c.A[..., i]
-        b[:, i] = _dot(d, c.rack) / _norm(d)
+        b[:, i] = sol.J[:, i, :3] @ c.rack
     Jinv = sol.Jinv
     t = lsolve(sol.J, Jinv, b, c.steer_rows)
     spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
