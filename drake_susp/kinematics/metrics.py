@@ -53,6 +53,7 @@ __all__ = [
     "scrub_radius",
     "mechanical_trail",
     "kingpin_offset_at_wheel_centre",
+    "steer_axis_offsets",
     # gradients against wheel travel
     "camber_rate",
     "toe_rate",
@@ -64,6 +65,7 @@ __all__ = [
     "side_view_instant_centre",
     "point_velocity",
     "contact_point_rate",
+    "contact_point_and_rate",
     "roll_centre_height",
     "centre_line_height",
     "roll_centre_height_symmetric",
@@ -319,6 +321,21 @@ def kingpin_offset_at_wheel_centre(W, L, e_hat, a_hat):
     return _scalar_out(_dot(W - P, horizontal_spin_axis(a_hat)))
 
 
+def steer_axis_offsets(W, C, L, e_hat, a_hat, sigma, z_g):
+    """(G, scrub radius, mechanical trail, kingpin offset) [m] at once:
+    :func:`steer_axis_ground_point`, :func:`scrub_radius`,
+    :func:`mechanical_trail` and :func:`kingpin_offset_at_wheel_centre`
+    sharing the horizontal spin axis ``a_g`` (the heading is
+    ``sigma*(a_g,y, -a_g,x, 0)``)."""
+    W, C = _vec(W, "W"), _vec(C, "C")
+    a_g = horizontal_spin_axis(a_hat)
+    G = _axis_at_height(L, e_hat, z_g)
+    P = _axis_at_height(L, e_hat, W[..., 2])
+    CG = C - G
+    trail = -np.asarray(_sigma(sigma)) * (CG[..., 0] * a_g[..., 1] - CG[..., 1] * a_g[..., 0])
+    return G, _scalar_out(_dot(CG, a_g)), _scalar_out(trail), _scalar_out(_dot(W - P, a_g))
+
+
 # --------------------------------------------------------------------------
 # gradients against wheel travel s (chain rule on the angle formulas)
 # --------------------------------------------------------------------------
@@ -482,6 +499,12 @@ def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
     ``dzg_ds`` the ground-height rate (scalar or (N,); ``v_W[z]`` on a rig
     whose wheel pad follows the wheel, so that ``dC_z = dz_g``).
     """
+    return contact_point_and_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds)[1]
+
+
+def contact_point_and_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
+    """(:func:`contact_point`, :func:`contact_point_rate`) at once [m, m/m],
+    sharing the wheel plane's downward direction."""
     a = _vec(a_hat, "a_hat")
     da = _vec(da_ds, "da_ds")
     v = _vec(v_W, "v_W")
@@ -489,13 +512,15 @@ def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
     p = _Z - a[..., 2:] * a
     dp = -da[..., 2:] * a - a[..., 2:] * da
     n = _norm(p)[..., None]
-    u = p / n
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = p / n
     d, dd = -u, -(dp - u * _dot(u, dp)[..., None]) / n
     gap = _num(z_g) - W[..., 2]
     dgap = _num(dzg_ds) - v[..., 2]
     t = gap / d[..., 2]
     dt = (dgap * d[..., 2] - gap * dd[..., 2]) / d[..., 2] ** 2
-    return v + np.asarray(dt)[..., None] * d + np.asarray(t)[..., None] * dd
+    t, dt = np.asarray(t)[..., None], np.asarray(dt)[..., None]
+    return W + t * d, v + dt * d + t * dd
 
 
 def roll_centre_height(C, dC_ds):

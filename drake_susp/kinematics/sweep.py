@@ -307,7 +307,7 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     vW = raw[f"vW_{w.side}"]
     i0 = ref
     z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
-    C = km.contact_point(W, a, z_g)
+    C, dC = km.contact_point_and_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols = {}
     cols["camber_deg"] = km.camber(a) * _DEG
     cols["toe_deg"] = km.toe(a, sigma) * _DEG
@@ -335,12 +335,12 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
         e = direction * np.sign(direction[:, 2].real)[:, None]
         L = point
     if e is not None:
-        G = km.steer_axis_ground_point(L, e, z_g)
+        G, scrub, trail, offset = km.steer_axis_offsets(W, C, L, e, a, sigma, z_g)
         cols["caster_deg"] = km.caster(e) * _DEG
         cols["kpi_deg"] = km.kingpin_inclination(e, sigma) * _DEG
-        cols["scrub_radius_mm"] = km.scrub_radius(C, G, a) * 1e3
-        cols["trail_mm"] = km.mechanical_trail(G, C, a, sigma) * 1e3
-        cols["kingpin_offset_mm"] = km.kingpin_offset_at_wheel_centre(W, L, e, a) * 1e3
+        cols["scrub_radius_mm"] = scrub * 1e3
+        cols["trail_mm"] = trail * 1e3
+        cols["kingpin_offset_mm"] = offset * 1e3
         if de is not None and not steer:
             cols["caster_gain_deg_per_mm"] = km.caster_rate(e, de) * _DEG * 1e-3
     dW = W - W[i0]
@@ -360,19 +360,18 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols
-    cols.update(_centre_columns(omega, vW, W, a, da, C, z_g, spec.extra.get("vehicle")))
+    cols.update(_centre_columns(omega, vW, W, C, dC, z_g, spec.extra.get("vehicle")))
     cols.update(_rate_columns(raw, spec, model, C, params))
     return cols
 
 
-def _centre_columns(omega, vW, W, a, da, C, z_g, vehicle):
+def _centre_columns(omega, vW, W, C, dC, z_g, vehicle):
     """Instant centres, roll centre, swing arms and anti-geometry
     (conventions.md): FVIC from omega_x alone, SVIC from omega_y alone, the
-    roll centre from the contact point's front-view velocity."""
+    roll centre from the contact point's front-view velocity ``dC``."""
     cols = {}
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
-    dC = km.contact_point_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
     cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["svic_x_mm"] = svic[:, 0] * 1e3

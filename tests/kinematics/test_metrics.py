@@ -135,6 +135,30 @@ def corner_metrics(W, a, L, e, sigma, z_g=0.0):
                      m.kingpin_offset_at_wheel_centre(W, L, e, a)])
 
 
+@pytest.mark.parametrize("sigma", [1.0, -1.0])
+def test_fused_offsets_and_contact_point_equal_the_single_metrics(sigma):
+    """steer_axis_offsets and contact_point_and_rate (the sweep's shared
+    routes) give the single-metric functions' numbers on random corners."""
+    rng = np.random.default_rng(11)
+    W, a, L, e = make_left_corner(rng, 30)
+    if sigma < 0:
+        W, a, L, e = W @ MIRROR, a @ MIRROR, L @ MIRROR, e @ MIRROR
+    z_g = W[:, 2] - rng.uniform(0.28, 0.31, len(W))
+    v, da = rng.normal(size=W.shape), np.cross(rng.normal(size=W.shape), a)
+    C, dC = m.contact_point_and_rate(W, a, z_g, v, da, v[:, 2])
+    np.testing.assert_allclose(C, m.contact_point(W, a, z_g), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(dC, m.contact_point_rate(W, a, z_g, v, da, v[:, 2]), rtol=0,
+                               atol=1e-15)
+    G, scrub, trail, offset = m.steer_axis_offsets(W, C, L, e, a, sigma, z_g)
+    G1 = m.steer_axis_ground_point(L, e, z_g)
+    np.testing.assert_allclose(G, G1, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(scrub, m.scrub_radius(C, G1, a), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(trail, m.mechanical_trail(G1, C, a, sigma), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(offset, m.kingpin_offset_at_wheel_centre(W, L, e, a), rtol=0,
+                               atol=1e-15)
+    assert np.all(np.abs(trail) > 1e-4)        # a non-trivial check: the offsets are not zero
+
+
 def test_mirror_symmetry():
     rng = np.random.default_rng(7)
     W, a, L, e = make_left_corner(rng, 40)
