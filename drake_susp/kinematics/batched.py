@@ -82,6 +82,11 @@ def _cross_axis1(a, b):
     return a.take(_ROLL1, 1) * b.take(_ROLL2, 1) - a.take(_ROLL2, 1) * b.take(_ROLL1, 1)
 
 
+def _cross_last(a, b):
+    """a x b along the last axis of two arrays of one shape (four takes)."""
+    return a.take(_ROLL1, -1) * b.take(_ROLL2, -1) - a.take(_ROLL2, -1) * b.take(_ROLL1, -1)
+
+
 def _cols(x, y, z):
     """The (N, 3) array with columns x, y, z (np.stack(axis=1) with less
     overhead)."""
@@ -799,28 +804,36 @@ def spring_rows(sol, name):
         A, x, L, ur, uF, sb, cb2, cb, sa, ca = _rod_state(sol, row, R_WF)
         if R_WF.ndim == 2 and p_B.ndim == 1 and anchor.ndim == 1:
             # every spring and damper on this rod at once, along a leading axis
-            group = [sp for sp in sol.closure.springs if sp[3][0] == "rod" and sp[3][1] == row]
-            names = [sp[0] for sp in group]
-            p_B = np.array([sp[3][3] for sp in group])[:, None, :]      # (k, 1, 3)
-            anchor = np.array([sp[2] for sp in group])[:, None, :]
+            names, p_B, anchor = _rod_group(sol.closure, row)
         # all in the rod's chassis frame F, rotated to world once at the end
         x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
         w = sb * x0 - cb * z0
         r = _cols(cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w)  # S - A
         u = r + _rotTv(R_WF, A - anchor)
-        length = _norm(u)
-        y = _cross(r, u) / length[..., None]               # r x u_hat
+        length = np.sqrt(np.einsum("...i,...i->...", u, u))
+        y = _cross_last(r, u) / length[..., None]          # r x u_hat
         m_y = ca * y[..., 1] + sa * y[..., 2]
         yb = y[..., 0] / cb2
         z = _cols(m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb)
         g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[..., None]) / L[:, None])
     if g.ndim == 2:
         names, g, length = [name], g[None], length[None]
-    rows = np.empty(g.shape[:-1] + (6,), dtype=np.result_type(g, x))
-    rows[..., :3], rows[..., 3:] = g, _cross(x, g)
+    rows = np.concatenate([g, _cross_last(np.broadcast_to(x, g.shape), g)], axis=-1)
     for i, n in enumerate(names):
         cache[n] = length[i], rows[i]
     return cache[name]
+
+
+def _rod_group(c, row):
+    """Names, points in the rod frame (k, 1, 3) and chassis anchors (k, 1, 3)
+    of the springs and dampers on the SS rod of closure row ``row``; once
+    per closure."""
+    cache = c.__dict__.setdefault("_rod_groups", {})
+    if row not in cache:
+        group = [sp for sp in c.springs if sp[3][0] == "rod" and sp[3][1] == row]
+        cache[row] = ([sp[0] for sp in group], np.array([sp[3][3] for sp in group])[:, None, :],
+                      np.array([sp[2] for sp in group])[:, None, :])
+    return cache[row]
 
 
 def _rod_state(sol, row, R_WF):
