@@ -425,6 +425,9 @@ def _rate_columns(raw, spec, model, C, s):
     return cols
 
 
+_STENCIL = np.arange(3)
+
+
 def _gradient_stencil(s):
     """d/ds over the distinct values of the sweep parameters ``s`` (N,):
     the function y (N,) -> np.gradient(y at the sorted distinct s, those s,
@@ -433,12 +436,12 @@ def _gradient_stencil(s):
     numpy's non-uniform formulas, written as three neighbours and weights
     per point (np.unique and np.gradient cost ten times more on a sweep)."""
     n = len(s)
-    order = np.argsort(s, kind="stable")
+    order = s.argsort(kind="stable")
     ss = s[order]
-    new = np.empty(n, bool)                   # ss[j] starts a new distinct value
-    new[0] = True
-    np.not_equal(ss[1:], ss[:-1], out=new[1:])
-    last = np.flatnonzero(np.append(new[1:], True))    # last of each group in ss
+    new = np.empty(n + 1, bool)               # ss[j] starts a new distinct value
+    new[0] = new[n] = True
+    np.not_equal(ss[1:], ss[:-1], out=new[1:n])
+    last = new[1:].nonzero()[0]               # the last of each group in ss
     m = len(last)
     if m < 3:
         return lambda y: np.full(n, np.nan)
@@ -451,7 +454,7 @@ def _gradient_stencil(s):
     w[1:-1, 0] = -dx2 / (dx1 * (dx1 + dx2))
     w[1:-1, 1] = (dx2 - dx1) / (dx1 * dx2)
     w[1:-1, 2] = dx1 / (dx2 * (dx1 + dx2))
-    nbr[1:-1] = np.arange(m - 2)[:, None] + np.arange(3)
+    nbr[1:-1] = np.arange(m - 2)[:, None] + _STENCIL
     dx1, dx2 = h[0], h[1]
     w[0] = (-(2.0 * dx1 + dx2) / (dx1 * (dx1 + dx2)), (dx1 + dx2) / (dx1 * dx2),
             -dx1 / (dx2 * (dx1 + dx2)))
@@ -460,7 +463,7 @@ def _gradient_stencil(s):
              (2.0 * dx2 + dx1) / (dx2 * (dx1 + dx2)))
     nbr[0], nbr[-1] = (0, 1, 2), (m - 3, m - 2, m - 1)
     group = np.empty(n, int)                   # distinct-value index of every point
-    group[order] = np.cumsum(new) - 1
+    group[order] = new[:n].cumsum() - 1
     idx, w = rep[nbr[group]], w[group]
     return lambda y: w[:, 0] * y[idx[:, 0]] + w[:, 1] * y[idx[:, 1]] + w[:, 2] * y[idx[:, 2]]
 
