@@ -38,7 +38,7 @@ import numpy as np
 
 from drake_susp.core.errors import AssemblyError, UsageError
 from drake_susp.core.geometry import frame_with_z
-from drake_susp.kinematics.metrics import atan2 as _atan2
+from drake_susp.kinematics.metrics import atan2 as _atan2, rpy_from_rotation
 from drake_susp.kinematics.travel import _drivers
 
 __all__ = ["MinimalClosure", "MinimalSweep", "SolveMinimalSweep", "RunBatchedSweep",
@@ -982,13 +982,12 @@ class _PlantMap:
             # X_PF is X_WF for a rod on it too
             C, A, R_WF, cols = rods
             u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
-            u = u / _norm(u, axis=1)[:, None, :]
+            u = u / np.sqrt(np.einsum("nik,nik->nk", u, u))[:, None, :]
             uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
             q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0]))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
-                from drake_susp.kinematics.metrics import rpy_from_rotation
                 q[:, i0], q[:, i0 + 1], q[:, i0 + 2] = rpy_from_rotation(R)
                 q[:, i0 + 3:i0 + 6] = p - j.X_PF[:3, 3]
             elif j.kind == "prismatic" and j.child == "steering_rack":
