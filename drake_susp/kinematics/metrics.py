@@ -588,8 +588,7 @@ def anti_percent(share, tan_theta, wheelbase, cg_height):
     ``cg_height`` h [m] above ground.  100 % means the suspension carries the
     whole longitudinal load transfer of the axle without deflecting.
     """
-    b, t, L, h = (_num(a) for a in (share, tan_theta, wheelbase, cg_height))
-    return _scalar_out(100.0 * b * t * L / h)
+    return _scalar_out(100.0 * _num(share) * _num(tan_theta) * _num(wheelbase) / _num(cg_height))
 
 
 def pitch_centre(C_f, tan_f, C_r, tan_r):
