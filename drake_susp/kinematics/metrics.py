@@ -105,11 +105,14 @@ def _num(x):
 
 
 _NUM_DTYPES = (np.dtype(float), np.dtype(complex))
+_FLOAT = np.dtype(float)
 
 
 def atan2(y, x):
     """np.arctan2, carrying the first-order imaginary part of complex-step
     arguments (whose imaginary parts are infinitesimal)."""
+    if type(y) is np.ndarray and type(x) is np.ndarray and y.dtype == x.dtype == _FLOAT:
+        return np.arctan2(y, x)                      # the common case, cheaply
     if np.iscomplexobj(y) or np.iscomplexobj(x):
         y, x = np.asarray(y), np.asarray(x)
         y0, x0 = y.real, x.real
@@ -118,6 +121,8 @@ def atan2(y, x):
 
 
 def _hypot(x, y):
+    if type(y) is np.ndarray and type(x) is np.ndarray and y.dtype == x.dtype == _FLOAT:
+        return np.hypot(x, y)
     if np.iscomplexobj(x) or np.iscomplexobj(y):
         return np.sqrt(x * x + y * y)
     return np.hypot(x, y)
