@@ -56,6 +56,10 @@ _MAX_NEWTON = 10
 _CHEB_X = -np.cos(np.pi * np.arange(_NODES) / (_NODES - 1))
 _CHEB_VINV = np.linalg.inv(np.polynomial.chebyshev.chebvander(_CHEB_X, _NODES - 1))
 _DEG = 180.0 / np.pi
+_EYE6 = np.eye(6)
+_FIRST = slice(0, 1)
+#: The Jacobian row of a height driver, before its rotational terms.
+_HEIGHT_ROW = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 
 
 # -- complex-safe small helpers ---------------------------------------------
@@ -424,9 +428,8 @@ class MinimalClosure:
                 j += 1
                 F[:, k] = rc[:, 2] + p[:, 2] - targets[:, i]
                 if jacobian:
-                    J[:, k, :2] = 0.0
-                    J[:, k, 2] = 1.0
-                    J[:, k, 3], J[:, k, 4], J[:, k, 5] = rc[:, 1], -rc[:, 0], 0.0
+                    J[:, k] = _HEIGHT_ROW                # d(z)/dp_z = 1, d/dtheta_z = 0
+                    J[:, k, 3], J[:, k, 4] = rc[:, 1], -rc[:, 0]
             k += 1
         return F, J
 
@@ -563,7 +566,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             if len(cache) > 8:
                 cache.clear()
             cache[key] = base, taylor
-    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
+    targets_of = lambda x, vi: base[_FIRST if V == 1 else vi] + x[:, None] * closure.gains[None, :]
     p_guess = None
     vidx = np.zeros(N, int) if V == 1 else np.repeat(np.arange(V), N)
     x_all = s.copy() if V == 1 else np.tile(s, V)
@@ -631,6 +634,8 @@ def _taylor(closure, P0, R0, base, targets_of, eps=1e-3):
         a = -np.linalg.solve(J0, ((Fe[:V] + Fe[V:] - 2 * F0) / eps ** 2)[:, :, None])[:, :, 0]
 
     def at(x, vi):
+        if V == 1:
+            vi = _FIRST                              # broadcast, not gather, the one pose
         s1, s2 = x[:, None], 0.5 * x[:, None] ** 2
         return (P0[vi] + s1 * t[vi, :3] + s2 * a[vi, :3],
                 _exp_left(s1 * t[vi, 3:] + s2 * a[vi, 3:], R0[vi]))
@@ -643,8 +648,8 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     falls back to exact inverses where the approximation is poor."""
     F, J = closure.evaluate(p, R, targets)
     # quality of the interpolated inverse, sampled (it varies smoothly)
-    k = np.append(np.arange(0, len(J), 7), len(J) - 1)
-    if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
+    k = slice(None, None, 7)
+    if max(np.abs(Jinv[k] @ J[k] - _EYE6).max(), np.abs(Jinv[-1] @ J[-1] - _EYE6).max()) > 1e-4:
         return closure.newton(p, R, targets, tol, max_iter)
     it = 0
     while True:
