@@ -87,7 +87,7 @@ def _cross_axis1(a, b):
 
 
 def _cross_last(a, b):
-    """a x b along the last axis of two arrays of one shape (four takes)."""
+    """a x b along the last axis (four takes; a and b broadcast)."""
     return a.take(_ROLL1, -1) * b.take(_ROLL2, -1) - a.take(_ROLL2, -1) * b.take(_ROLL1, -1)
 
 
@@ -577,7 +577,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
                                                            targets_of(xn, vn), tol)
-        if np.all(ok):
+        if ok.all():
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
             # T_k at the points times the inverse of the nodes' (constant)
             # Vandermonde matrix
@@ -823,7 +823,7 @@ def spring_rows(sol, name):
         g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[..., None]) / L[:, None])
     if g.ndim == 2:
         names, g, length = [name], g[None], length[None]
-    rows = np.concatenate([g, _cross_last(np.broadcast_to(x, g.shape), g)], axis=-1)
+    rows = np.concatenate([g, _cross_last(x, g)], axis=-1)          # x broadcasts
     for i, n in enumerate(names):
         cache[n] = length[i], rows[i]
     return cache[name]
@@ -1118,12 +1118,12 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     p0, R0, q0, report = design_pose(model, options)      # the plant checks the DOF
     closure = _problem(model, mode)
     values = np.asarray(values, float)
-    if not np.all(np.isfinite(values)):
+    if not np.isfinite(values).all():
         raise ValueError("sweep values must be finite numbers")
     s = np.concatenate([[0.0], values])
     sol = SolveMinimalSweep(closure, s, p0, R0, options.tolerance)
     flagged = ~sol.converged | (sol.rcond < options.singular_rcond)
-    if np.any(flagged[1:]):
+    if flagged[1:].any():
         i = int(np.flatnonzero(flagged)[0])
         raise AssemblyError(f"batched solve did not converge at parameter {s[i]:g}",
                             travel=s[i])

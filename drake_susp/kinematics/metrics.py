@@ -436,7 +436,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
         point = P + _cross(w, v) / w2[..., None]
         direction = w / n[..., None]
         pitch = _dot(w, v) / w2
-    if np.all(rot):                                  # no pure translation: skip the masks
+    if rot.all():                                  # no pure translation: skip the masks
         return point, direction, _scalar_out(pitch)
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
@@ -468,7 +468,7 @@ def front_view_instant_centre(omega, v_W, W, tol=1e-12):
         out[..., 1] = W[..., 1] - v[..., 2] / w[..., 0]
         out[..., 2] = W[..., 2] + v[..., 1] / w[..., 0]
     ok = np.abs(w[..., 0]) > tol
-    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
+    return out if ok.all() else np.where(ok[..., None], out, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
@@ -486,7 +486,7 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
         out[..., 1] = W[..., 1]
         out[..., 2] = W[..., 2] - v[..., 0] / w[..., 1]
     ok = np.abs(w[..., 1]) > tol
-    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
+    return out if ok.all() else np.where(ok[..., None], out, np.nan)
 
 
 def point_velocity(omega, v_W, W, P):
@@ -661,7 +661,7 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     cy = _hypot(R[..., 0, 0], R[..., 1, 0])
     phi_y = atan2(-R[..., 2, 0], cy)
     lock = cy.real <= gimbal_tol
-    if not np.any(lock):                             # no gimbal lock: skip the masks
+    if not lock.any():                               # no gimbal lock: skip the masks
         return (_scalar_out(atan2(R[..., 2, 1], R[..., 2, 2])), _scalar_out(phi_y),
                 _scalar_out(atan2(R[..., 1, 0], R[..., 0, 0])))
     phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))
