@@ -955,6 +955,7 @@ class _PlantMap:
             J = plant.GetJointByName(j.name)
             self.joints.append((j, J.position_start()))
         self.guided = top.body(top.guided)
+        self.nq = plant.num_positions()
 
     def _rods(self, c):
         """(carrier ends (3,k), chassis ends (3,k), R_WF (k,3,3), q columns)
@@ -978,7 +979,7 @@ class _PlantMap:
         p, R = sol.p.real, sol.R.real
         N = len(p)
         c = sol.closure
-        q = np.zeros((N, self.model.plant.num_positions()))
+        q = np.zeros((N, self.nq))
         hp = self.model.spec.hardpoints
         origin = c.origin.real
         rods = self._rods(c)
@@ -987,10 +988,10 @@ class _PlantMap:
             # X_PF is X_WF for a rod on it too
             C, A, R_WF, cols = rods
             u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
-            u = u / np.sqrt(np.einsum("nik,nik->nk", u, u))[:, None, :]
             uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
-            q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0]))
+            q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0] / np.sqrt(np.einsum(
+                "nik,nik->nk", u, u))))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
                 q[:, i0], q[:, i0 + 1], q[:, i0 + 2] = rpy_from_rotation(R)
@@ -1046,7 +1047,7 @@ def design_pose(model, options):
     from drake_susp.kinematics.assembly import AssembleModel
     q0, report = AssembleModel(model, options)
     hit = _DESIGN_POSES.get(id(model))
-    if hit is None or hit[0] is not model or not np.array_equal(hit[1], q0):
+    if hit is None or hit[0] is not model or not (hit[1] == q0).all():
         plant, ctx = model.plant, model.CreateContext()
         plant.SetPositions(ctx, q0)
         X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
