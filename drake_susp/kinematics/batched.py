@@ -39,6 +39,7 @@ import numpy as np
 from drake_susp.core.errors import AssemblyError, UsageError
 from drake_susp.core.geometry import frame_with_z
 from drake_susp.kinematics.metrics import atan2 as _atan2, rpy_from_rotation
+from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import _drivers
 
 __all__ = ["MinimalClosure", "MinimalSweep", "SolveMinimalSweep", "RunBatchedSweep",
@@ -1098,10 +1099,21 @@ def batched_applies(model, mode, heave=0.0):
     the guided body or on SS rods."""
     if model.route != "builder" or mode not in BATCHED_MODES or heave:
         return False
-    spec = model.spec
-    links = {l.name for l in spec.links if l.type in ("SS", "RS")}
-    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
-               for f in spec.force_elements)
+    hit = _PLACEABLE.get(id(model))
+    if hit is None or hit[0] is not model:
+        if len(_PLACEABLE) > 64:
+            _PLACEABLE.clear()
+        spec = model.spec
+        links = {l.name for l in spec.links if l.type in ("SS", "RS")}
+        hit = _PLACEABLE[id(model)] = (model, all(
+            f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
+            for f in spec.force_elements))
+    return hit[1]
+
+
+#: model id -> (model, whether every spring sits where the batched solver can
+#: place it): a property of the model's data, looked up once per model
+_PLACEABLE = {}
 
 
 def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
@@ -1111,7 +1123,6 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     Raises UsageError for a mode it does not handle, AssemblyError where a
     point does not converge or the plant's recomputed residual disagrees
     (the caller falls back to the plant route for the explanation)."""
-    from drake_susp.kinematics.position import SolveOptions
     from drake_susp.kinematics.sweep import KinematicSweepResult, _PARAMETER, _Probe
     options = options or SolveOptions()
     if mode not in BATCHED_MODES:

@@ -20,7 +20,8 @@ from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_l
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
-from drake_susp.core.errors import UsageError
+from drake_susp.core.errors import AssemblyError, UsageError
+from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES", "SOLVERS"]
 
@@ -97,8 +98,6 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     if solver not in SOLVERS:
         raise UsageError(f"solver '{solver}' is not one of {SOLVERS}")
     if solver == "batched":
-        from drake_susp.core.errors import AssemblyError
-        from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
         if batched_applies(model, mode, heave):
             try:
                 result = RunBatchedSweep(model, values, mode, options, poses)
