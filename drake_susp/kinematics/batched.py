@@ -151,10 +151,15 @@ _SERIES = (1.0 / np.array([[1.0, 2.0], [6.0, 24.0], [120.0, 720.0], [5040.0, 403
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
     th2 = np.einsum("ni,ni->n", dth, dth)                # no conjugate: complex-step safe
-    if th2.real.max() < 1e-2:
-        # |dth| < 0.1: the series to th^8 is exact to 1e-17; a and b at once
-        c = _SERIES
-        a, b = c[0] - th2 * (c[1] - th2 * (c[2] - th2 * (c[3] - th2 * c[4])))
+    m = th2.real.max()
+    if m < 1e-2:
+        # |dth| < 0.1: the series to th^8 is exact to 1e-17; a and b at once, with
+        # only the terms above 1e-17 (a Newton step's tiny angle needs two)
+        k = 1 if m < 1e-10 else 2 if m < 1e-5 else 3 if m < 2e-3 else 4
+        ab = _SERIES[k]
+        for ck in _SERIES[k - 1::-1]:
+            ab = ck - th2 * ab
+        a, b = ab
     else:
         small = th2.real < 1e-8
         th = np.sqrt(np.where(small, 1.0, th2))
