@@ -299,7 +299,7 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     sigma = w.sigma
     a_B = w.spin_axis          # guided body is world-aligned at design
     R = raw["R"]
-    a = np.einsum("nij,j->ni", R, a_B)
+    a = (R.reshape(-1, 3) @ a_B).reshape(-1, 3)      # R a_B, one 2-D product
     omega = raw["omega"]
     da = km._cross(omega, a)
     W = raw[f"W_{w.side}"]
