@@ -152,7 +152,8 @@ def _broadcast(*arrays):
 
 
 def _vec(x, name="vector"):
-    x = _num(x)
+    if type(x) is not np.ndarray or x.dtype not in _NUM_DTYPES:    # (_num inlined)
+        x = _num(x)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
         raise UsageError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
     return x
@@ -160,7 +161,8 @@ def _vec(x, name="vector"):
 
 def _scalar_out(x):
     """0-d arrays -> numpy scalar; everything else unchanged."""
-    x = _num(x)
+    if type(x) is not np.ndarray or x.dtype not in _NUM_DTYPES:    # (_num inlined)
+        x = _num(x)
     return x[()] if x.ndim == 0 else x
 
 
