@@ -69,7 +69,7 @@ class PointSet:
         self.index[name] = len(self.names)
         self.names.append(name)
         self._p.append(np.asarray(p_B, float))
-        self.P = np.array(self._p).T.copy()
+        self.P = np.asfortranarray(np.array(self._p).T)     # column-major: no copy into Eigen
         if self.on_change is not None:
             self.on_change()
         return self.index[name]
