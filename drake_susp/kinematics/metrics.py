@@ -57,6 +57,7 @@ __all__ = [
     # gradients against wheel travel
     "camber_rate",
     "toe_rate",
+    "wheel_angles_and_rates",
     "caster_rate",
     "kingpin_inclination_rate",
     # instantaneous screw axis, instant centres, roll centre
@@ -373,6 +374,23 @@ def toe_rate(a_hat, da_ds, sigma):
         r = s * (a[..., 1] * da[..., 0] - a[..., 0] * da[..., 1]) / (
             a[..., 0] ** 2 + a[..., 1] ** 2)
     return _scalar_out(r)
+
+
+def wheel_angles_and_rates(a_hat, da_ds, sigma):
+    """(camber, toe, camber rate, toe rate) [rad, rad, rad/m, rad/m] at once:
+    :func:`camber`, :func:`toe`, :func:`camber_rate` and :func:`toe_rate`
+    sharing the spin axis' horizontal length."""
+    a = _vec(a_hat, "a_hat")
+    da = _vec(da_ds, "da_ds")
+    s = _sigma(sigma)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    rho2 = a0 ** 2 + a1 ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gain = -(da[..., 2] * rho2 - a2 * (a0 * da[..., 0] + a1 * da[..., 1])) / (
+            (rho2 + a2 ** 2) * np.sqrt(rho2))
+        steer = s * (a1 * da[..., 0] - a0 * da[..., 1]) / rho2
+    return (_scalar_out(-atan2(a2, _hypot(a0, a1))), _scalar_out(atan2(a0, s * a1)),
+            _scalar_out(gain), _scalar_out(steer))
 
 
 def caster_rate(e_hat, de_ds):

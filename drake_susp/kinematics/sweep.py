@@ -308,18 +308,19 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
     C, dC = km.contact_point_and_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols = {}
-    cols["camber_deg"] = km.camber(a) * _DEG
-    cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    camber, toe, camber_rate, toe_rate = km.wheel_angles_and_rates(a, da, sigma)
+    cols["camber_deg"] = camber * _DEG
+    cols["toe_deg"] = toe * _DEG
     cols["camber_change_deg"] = cols["camber_deg"] - cols["camber_deg"][i0]
     cols["toe_change_deg"] = cols["toe_deg"] - cols["toe_deg"][i0]
     if steer:
         h = km.heading(a, sigma)
         cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
-        cols["toe_per_rack_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
-        cols["camber_per_rack_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+        cols["toe_per_rack_deg_per_mm"] = toe_rate * _DEG * 1e-3
+        cols["camber_per_rack_deg_per_mm"] = camber_rate * _DEG * 1e-3
     else:
-        cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
-        cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+        cols["camber_gain_deg_per_mm"] = camber_rate * _DEG * 1e-3
+        cols["bump_steer_deg_per_mm"] = toe_rate * _DEG * 1e-3
     e = L = de = None
     gb = spec.guided
     if gb.kingpin:

@@ -137,8 +137,9 @@ def corner_metrics(W, a, L, e, sigma, z_g=0.0):
 
 @pytest.mark.parametrize("sigma", [1.0, -1.0])
 def test_fused_offsets_and_contact_point_equal_the_single_metrics(sigma):
-    """steer_axis_offsets and contact_point_and_rate (the sweep's shared
-    routes) give the single-metric functions' numbers on random corners."""
+    """steer_axis_offsets, contact_point_and_rate and wheel_angles_and_rates
+    (the sweep's shared routes) give the single-metric functions' numbers
+    on random corners."""
     rng = np.random.default_rng(11)
     W, a, L, e = make_left_corner(rng, 30)
     if sigma < 0:
@@ -157,6 +158,11 @@ def test_fused_offsets_and_contact_point_equal_the_single_metrics(sigma):
     np.testing.assert_allclose(offset, m.kingpin_offset_at_wheel_centre(W, L, e, a), rtol=0,
                                atol=1e-15)
     assert np.all(np.abs(trail) > 1e-4)        # a non-trivial check: the offsets are not zero
+    camber, toe, gain, steer = m.wheel_angles_and_rates(a, da, sigma)
+    for got, ref in ((camber, m.camber(a)), (toe, m.toe(a, sigma)), (gain, m.camber_rate(a, da)),
+                     (steer, m.toe_rate(a, da, sigma))):
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
+        assert np.all(np.abs(ref) > 1e-6)
 
 
 def test_mirror_symmetry():
