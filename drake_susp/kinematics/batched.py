@@ -38,7 +38,8 @@ import numpy as np
 
 from drake_susp.core.errors import AssemblyError, UsageError
 from drake_susp.core.geometry import frame_with_z
-from drake_susp.kinematics.metrics import atan2 as _atan2
+from drake_susp.kinematics.metrics import atan2 as _atan2, rpy_from_rotation
+from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import _drivers
 
 __all__ = ["MinimalClosure", "MinimalSweep", "SolveMinimalSweep", "RunBatchedSweep",
@@ -56,6 +57,10 @@ _MAX_NEWTON = 10
 _CHEB_X = -np.cos(np.pi * np.arange(_NODES) / (_NODES - 1))
 _CHEB_VINV = np.linalg.inv(np.polynomial.chebyshev.chebvander(_CHEB_X, _NODES - 1))
 _DEG = 180.0 / np.pi
+_EYE6 = np.eye(6)
+_FIRST = slice(0, 1)
+#: The Jacobian row of a height driver, before its rotational terms.
+_HEIGHT_ROW = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 
 
 # -- complex-safe small helpers ---------------------------------------------
@@ -71,6 +76,20 @@ def _cross(a, b, axis=-1):
     out[..., 1] = a2 * b0 - a0 * b2
     out[..., 2] = a0 * b1 - a1 * b0
     return out
+
+
+_ROLL1, _ROLL2 = np.array([1, 2, 0]), np.array([2, 0, 1])
+
+
+def _cross_axis1(a, b):
+    """a x b along axis 1 of (N, 3, m) stacks (four takes: the fewest numpy
+    calls for stacks of a few vectors per point)."""
+    return a.take(_ROLL1, 1) * b.take(_ROLL2, 1) - a.take(_ROLL2, 1) * b.take(_ROLL1, 1)
+
+
+def _cross_last(a, b):
+    """a x b along the last axis (four takes; a and b broadcast)."""
+    return a.take(_ROLL1, -1) * b.take(_ROLL2, -1) - a.take(_ROLL2, -1) * b.take(_ROLL1, -1)
 
 
 def _cols(x, y, z):
@@ -123,17 +142,24 @@ _SKEW[1, 2], _SKEW[1, 6] = 1.0, -1.0
 _SKEW[2, 3], _SKEW[2, 1] = 1.0, -1.0
 
 
-#: Series coefficients of sin(th)/th and (1 - cos(th))/th^2, one row each.
-_SERIES = np.array([[1.0, 0.5], [1 / 6, 1 / 24], [1 / 120, 1 / 720], [5040.0, 40320.0]])[:, :, None]
+#: Series coefficients of sin(th)/th and (1 - cos(th))/th^2, one row each:
+#: 1 - th2 (1/3! - th2 (1/5! - th2 (1/7! - th2/9!))), and 1/2! - th2 (1/4! ...).
+_SERIES = (1.0 / np.array([[1.0, 2.0], [6.0, 24.0], [120.0, 720.0], [5040.0, 40320.0],
+                           [362880.0, 3628800.0]]))[:, :, None]
 
 
 def _exp_left(dth, R):
     """exp([dth]x) R for (N,3) dth and (N,3,3) R (Rodrigues)."""
-    th2 = _dot(dth, dth)
-    if th2.real.max() < 2.5e-3:
-        # |dth| < 0.05: the series to th^6 is exact to 1e-16
-        # a = 1 - th2 (1/6 - th2 (1/120 - th2/5040)), b = 0.5 - th2 (1/24 - ...): both at once
-        a, b = _SERIES[0] - th2 * (_SERIES[1] - th2 * (_SERIES[2] - th2 / _SERIES[3]))
+    th2 = np.einsum("ni,ni->n", dth, dth)                # no conjugate: complex-step safe
+    m = th2.real.max()
+    if m < 1e-2:
+        # |dth| < 0.1: the series to th^8 is exact to 1e-17; a and b at once, with
+        # only the terms above 1e-17 (a Newton step's tiny angle needs two)
+        k = 1 if m < 1e-10 else 2 if m < 1e-5 else 3 if m < 2e-3 else 4
+        ab = _SERIES[k]
+        for ck in _SERIES[k - 1::-1]:
+            ab = ck - th2 * ab
+        a, b = ab
     else:
         small = th2.real < 1e-8
         th = np.sqrt(np.where(small, 1.0, th2))
@@ -372,18 +398,14 @@ class MinimalClosure:
         m = self.m
         RCc = RC[:, :, :m]
         d = RCc + p[:, :, None] - self.A
-        n = _norm(d, axis=1)                             # (N, m)
+        n = np.sqrt(np.einsum("nim,nim->nm", d, d))      # (N, m); einsum: no conjugate
         F = np.empty((N, 6), dt)
         F[:, :m] = n - self.l
         J = np.empty((N, 6, 6), dt) if jacobian else None
         if jacobian:
             dh = d / n[:, None, :]
             J[:, :m, :3] = dh.transpose(0, 2, 1)
-            a0, a1, a2 = RCc[:, 0], RCc[:, 1], RCc[:, 2]       # RCc x dh, row by row
-            b0, b1, b2 = dh[:, 0], dh[:, 1], dh[:, 2]
-            J[:, :m, 3] = a1 * b2 - a2 * b1
-            J[:, :m, 4] = a2 * b0 - a0 * b2
-            J[:, :m, 5] = a0 * b1 - a1 * b0
+            J[:, :m, 3:] = _cross_axis1(RCc, dh).transpose(0, 2, 1)
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
@@ -412,9 +434,8 @@ class MinimalClosure:
                 j += 1
                 F[:, k] = rc[:, 2] + p[:, 2] - targets[:, i]
                 if jacobian:
-                    J[:, k, :2] = 0.0
-                    J[:, k, 2] = 1.0
-                    J[:, k, 3], J[:, k, 4], J[:, k, 5] = rc[:, 1], -rc[:, 0], 0.0
+                    J[:, k] = _HEIGHT_ROW                # d(z)/dp_z = 1, d/dtheta_z = 0
+                    J[:, k, 3], J[:, k, 4] = rc[:, 1], -rc[:, 0]
             k += 1
         return F, J
 
@@ -430,14 +451,12 @@ class MinimalClosure:
         return b
 
     # -- solution -------------------------------------------------------
-    def newton(self, p, R, targets, tol, max_iter=_MAX_NEWTON, exact=True):
+    def newton(self, p, R, targets, tol, max_iter=_MAX_NEWTON):
         """Batched Newton from the guesses (p, R).  Returns (p, R, F, J,
-        Jinv, converged mask, iterations) with F and J at the returned poses.
-        Jinv is J's inverse, or (``exact`` False, after a last step below
-        1e-10 m/rad) the previous one: solve with :func:`lsolve`, which
-        refines it to the current J."""
+        Jinv, converged mask, iterations) with F and J at the returned poses
+        and Jinv J's inverse (the steps are LU solves; the one inverse is
+        taken at the end)."""
         F, J = self.evaluate(p, R, targets)
-        Jinv = None
         it = 0
         # complex step: one more iteration once the real part has converged,
         # which converges the (linear) imaginary part too
@@ -446,20 +465,16 @@ class MinimalClosure:
             done = _absmax(F) < tol or it == max_iter
             if done and extra and it < max_iter:
                 extra, done = 0, False
-            if Jinv is None or not done:
-                try:
-                    Jinv = np.linalg.inv(J)
-                except np.linalg.LinAlgError:
-                    return p, R, F, J, None, np.zeros(len(p), bool), it
-            if done:
-                return p, R, F, J, Jinv, _converged(F, tol), it
-            dx = -_matvec(Jinv, F)
+            try:
+                if done:
+                    return p, R, F, J, np.linalg.inv(J), _converged(F, tol), it
+                dx = -np.linalg.solve(J, F[:, :, None])[:, :, 0]
+            except np.linalg.LinAlgError:
+                return p, R, F, J, None, np.zeros(len(p), bool), it
             p = p + dx[:, :3]
             R = _exp_left(dx[:, 3:], R)
             it += 1
             F, J = self.evaluate(p, R, targets)
-            if exact or np.max(np.abs(dx.real)) >= 1e-10:
-                Jinv = None
 
     def assemble(self, p0, R0, tol=1e-13):
         """Design pose from a guess (p0, R0): Newton on the closures with the
@@ -557,7 +572,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             if len(cache) > 8:
                 cache.clear()
             cache[key] = base, taylor
-    targets_of = lambda x, vi: base[vi] + x[:, None] * closure.gains[None, :]
+    targets_of = lambda x, vi: base[_FIRST if V == 1 else vi] + x[:, None] * closure.gains[None, :]
     p_guess = None
     vidx = np.zeros(N, int) if V == 1 else np.repeat(np.arange(V), N)
     x_all = s.copy() if V == 1 else np.tile(s, V)
@@ -568,7 +583,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
             (np.repeat(np.arange(V), _NODES), np.tile(nodes, V))
         pn, Rn, _, _, Jn, ok, _ = closure.take(vn).newton(*taylor(xn, vn),
                                                            targets_of(xn, vn), tol)
-        if np.all(ok):
+        if ok.all():
             # Chebyshev interpolation of (p, R) and of J^-1 through the nodes:
             # T_k at the points times the inverse of the nodes' (constant)
             # Vandermonde matrix
@@ -581,8 +596,7 @@ def SolveMinimalSweep(closure, values, p0, R0, tol=1e-12, base=None):
     cl = closure.take(vidx)
     if p_guess is None:
         p_guess, R_guess = taylor(x_all, vidx)
-        p, R, F, J, Jinv, ok, it = cl.newton(p_guess, R_guess, targets_of(x_all, vidx), tol,
-                                             exact=not real)
+        p, R, F, J, Jinv, ok, it = cl.newton(p_guess, R_guess, targets_of(x_all, vidx), tol)
     else:
         p, R, F, J, Jinv, ok, it = _chord_newton(cl, p_guess, R_guess,
                                                  targets_of(x_all, vidx), tol, Jinv_guess)
@@ -626,6 +640,8 @@ def _taylor(closure, P0, R0, base, targets_of, eps=1e-3):
         a = -np.linalg.solve(J0, ((Fe[:V] + Fe[V:] - 2 * F0) / eps ** 2)[:, :, None])[:, :, 0]
 
     def at(x, vi):
+        if V == 1:
+            vi = _FIRST                              # broadcast, not gather, the one pose
         s1, s2 = x[:, None], 0.5 * x[:, None] ** 2
         return (P0[vi] + s1 * t[vi, :3] + s2 * a[vi, :3],
                 _exp_left(s1 * t[vi, 3:] + s2 * a[vi, 3:], R0[vi]))
@@ -638,9 +654,9 @@ def _chord_newton(closure, p, R, targets, tol, Jinv, max_iter=_MAX_NEWTON):
     falls back to exact inverses where the approximation is poor."""
     F, J = closure.evaluate(p, R, targets)
     # quality of the interpolated inverse, sampled (it varies smoothly)
-    k = np.append(np.arange(0, len(J), 7), len(J) - 1)
-    if np.abs(Jinv[k] @ J[k] - np.eye(6)).max() > 1e-4:
-        return closure.newton(p, R, targets, tol, max_iter, exact=True)
+    k = slice(None, None, 7)
+    if max(np.abs(Jinv[k] @ J[k] - _EYE6).max(), np.abs(Jinv[-1] @ J[-1] - _EYE6).max()) > 1e-4:
+        return closure.newton(p, R, targets, tol, max_iter)
     it = 0
     while True:
         if _absmax(F) < tol or it == max_iter:
@@ -799,28 +815,36 @@ def spring_rows(sol, name):
         A, x, L, ur, uF, sb, cb2, cb, sa, ca = _rod_state(sol, row, R_WF)
         if R_WF.ndim == 2 and p_B.ndim == 1 and anchor.ndim == 1:
             # every spring and damper on this rod at once, along a leading axis
-            group = [sp for sp in sol.closure.springs if sp[3][0] == "rod" and sp[3][1] == row]
-            names = [sp[0] for sp in group]
-            p_B = np.array([sp[3][3] for sp in group])[:, None, :]      # (k, 1, 3)
-            anchor = np.array([sp[2] for sp in group])[:, None, :]
+            names, p_B, anchor = _rod_group(sol.closure, row)
         # all in the rod's chassis frame F, rotated to world once at the end
         x0, y0, z0 = p_B[..., 0], p_B[..., 1], p_B[..., 2]
         w = sb * x0 - cb * z0
         r = _cols(cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w)  # S - A
         u = r + _rotTv(R_WF, A - anchor)
-        length = _norm(u)
-        y = _cross(r, u) / length[..., None]               # r x u_hat
+        length = np.sqrt(np.einsum("...i,...i->...", u, u))
+        y = _cross_last(r, u) / length[..., None]          # r x u_hat
         m_y = ca * y[..., 1] + sa * y[..., 2]
         yb = y[..., 0] / cb2
         z = _cols(m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb)
         g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[..., None]) / L[:, None])
     if g.ndim == 2:
         names, g, length = [name], g[None], length[None]
-    rows = np.empty(g.shape[:-1] + (6,), dtype=np.result_type(g, x))
-    rows[..., :3], rows[..., 3:] = g, _cross(x, g)
+    rows = np.concatenate([g, _cross_last(x, g)], axis=-1)          # x broadcasts
     for i, n in enumerate(names):
         cache[n] = length[i], rows[i]
     return cache[name]
+
+
+def _rod_group(c, row):
+    """Names, points in the rod frame (k, 1, 3) and chassis anchors (k, 1, 3)
+    of the springs and dampers on the SS rod of closure row ``row``; once
+    per closure."""
+    cache = c.__dict__.setdefault("_rod_groups", {})
+    if row not in cache:
+        group = [sp for sp in c.springs if sp[3][0] == "rod" and sp[3][1] == row]
+        cache[row] = ([sp[0] for sp in group], np.array([sp[3][3] for sp in group])[:, None, :],
+                      np.array([sp[2] for sp in group])[:, None, :])
+    return cache[row]
 
 
 def _rod_state(sol, row, R_WF):
@@ -856,11 +880,11 @@ def _steer_twist(sol):
     wheel travel held if there is no spring."""
     c = sol.closure
     N = len(sol.s)
-    b = np.zeros((N, 6), dtype=sol.p.dtype)
-    # d(row)/d(rack) of the steer rod rows: the chassis end moves along the rack
+    b = np.zeros((N, 6), dtype=sol.J.dtype)
+    # d(row)/d(rack) of the steer rod rows: the chassis end moves along the
+    # rack; the rod's unit direction is the translational part of its J row
     for i in c.steer_rows:
-        d = _rotv(sol.R, c.C[..., i]) + sol.p - c.A[..., i]
-        b[:, i] = _dot(d, c.rack) / _norm(d)
+        b[:, i] = sol.J[:, i, :3] @ c.rack
     Jinv = sol.Jinv
     t = lsolve(sol.J, Jinv, b, c.steer_rows)
     spring = next((sp for sp in c.springs if sp[1] == "spring"), None)
@@ -937,6 +961,7 @@ class _PlantMap:
             J = plant.GetJointByName(j.name)
             self.joints.append((j, J.position_start()))
         self.guided = top.body(top.guided)
+        self.nq = plant.num_positions()
 
     def _rods(self, c):
         """(carrier ends (3,k), chassis ends (3,k), R_WF (k,3,3), q columns)
@@ -960,7 +985,7 @@ class _PlantMap:
         p, R = sol.p.real, sol.R.real
         N = len(p)
         c = sol.closure
-        q = np.zeros((N, self.model.plant.num_positions()))
+        q = np.zeros((N, self.nq))
         hp = self.model.spec.hardpoints
         origin = c.origin.real
         rods = self._rods(c)
@@ -969,13 +994,12 @@ class _PlantMap:
             # X_PF is X_WF for a rod on it too
             C, A, R_WF, cols = rods
             u = (R.reshape(-1, 3) @ C).reshape(N, 3, -1) + p[:, :, None] - A   # (N, 3, k)
-            u = u / _norm(u, axis=1)[:, None, :]
             uF = (u.transpose(2, 0, 1) @ R_WF).transpose(1, 0, 2)            # (N, k, 3)
             q[:, cols] = np.arctan2(-uF[:, :, 1], uF[:, :, 2])
-            q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0]))
+            q[:, cols + 1] = np.arcsin(_clip1(uF[:, :, 0] / np.sqrt(np.einsum(
+                "nik,nik->nk", u, u))))
         for j, i0 in self.joints:
             if j.kind == "rpy_floating":
-                from drake_susp.kinematics.metrics import rpy_from_rotation
                 q[:, i0], q[:, i0 + 1], q[:, i0 + 2] = rpy_from_rotation(R)
                 q[:, i0 + 3:i0 + 6] = p - j.X_PF[:3, 3]
             elif j.kind == "prismatic" and j.child == "steering_rack":
@@ -1029,7 +1053,7 @@ def design_pose(model, options):
     from drake_susp.kinematics.assembly import AssembleModel
     q0, report = AssembleModel(model, options)
     hit = _DESIGN_POSES.get(id(model))
-    if hit is None or hit[0] is not model or not np.array_equal(hit[1], q0):
+    if hit is None or hit[0] is not model or not (hit[1] == q0).all():
         plant, ctx = model.plant, model.CreateContext()
         plant.SetPositions(ctx, q0)
         X = plant.EvalBodyPoseInWorld(ctx, plant.GetBodyByName(model.guided)).GetAsMatrix4()
@@ -1080,10 +1104,21 @@ def batched_applies(model, mode, heave=0.0):
     the guided body or on SS rods."""
     if model.route != "builder" or mode not in BATCHED_MODES or heave:
         return False
-    spec = model.spec
-    links = {l.name for l in spec.links if l.type in ("SS", "RS")}
-    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
-               for f in spec.force_elements)
+    hit = _PLACEABLE.get(id(model))
+    if hit is None or hit[0] is not model:
+        if len(_PLACEABLE) > 64:
+            _PLACEABLE.clear()
+        spec = model.spec
+        links = {l.name for l in spec.links if l.type in ("SS", "RS")}
+        hit = _PLACEABLE[id(model)] = (model, all(
+            f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
+            for f in spec.force_elements))
+    return hit[1]
+
+
+#: model id -> (model, whether every spring sits where the batched solver can
+#: place it): a property of the model's data, looked up once per model
+_PLACEABLE = {}
 
 
 def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
@@ -1093,7 +1128,6 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     Raises UsageError for a mode it does not handle, AssemblyError where a
     point does not converge or the plant's recomputed residual disagrees
     (the caller falls back to the plant route for the explanation)."""
-    from drake_susp.kinematics.position import SolveOptions
     from drake_susp.kinematics.sweep import KinematicSweepResult, _PARAMETER, _Probe
     options = options or SolveOptions()
     if mode not in BATCHED_MODES:
@@ -1101,12 +1135,12 @@ def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
     p0, R0, q0, report = design_pose(model, options)      # the plant checks the DOF
     closure = _problem(model, mode)
     values = np.asarray(values, float)
-    if not np.all(np.isfinite(values)):
+    if not np.isfinite(values).all():
         raise ValueError("sweep values must be finite numbers")
     s = np.concatenate([[0.0], values])
     sol = SolveMinimalSweep(closure, s, p0, R0, options.tolerance)
     flagged = ~sol.converged | (sol.rcond < options.singular_rcond)
-    if np.any(flagged[1:]):
+    if flagged[1:].any():
         i = int(np.flatnonzero(flagged)[0])
         raise AssemblyError(f"batched solve did not converge at parameter {s[i]:g}",
                             travel=s[i])

@@ -53,9 +53,11 @@ __all__ = [
     "scrub_radius",
     "mechanical_trail",
     "kingpin_offset_at_wheel_centre",
+    "steer_axis_offsets",
     # gradients against wheel travel
     "camber_rate",
     "toe_rate",
+    "wheel_angles_and_rates",
     "caster_rate",
     "kingpin_inclination_rate",
     # instantaneous screw axis, instant centres, roll centre
@@ -64,6 +66,7 @@ __all__ = [
     "side_view_instant_centre",
     "point_velocity",
     "contact_point_rate",
+    "contact_point_and_rate",
     "roll_centre_height",
     "centre_line_height",
     "roll_centre_height_symmetric",
@@ -103,11 +106,14 @@ def _num(x):
 
 
 _NUM_DTYPES = (np.dtype(float), np.dtype(complex))
+_FLOAT = np.dtype(float)
 
 
 def atan2(y, x):
     """np.arctan2, carrying the first-order imaginary part of complex-step
     arguments (whose imaginary parts are infinitesimal)."""
+    if type(y) is np.ndarray and type(x) is np.ndarray and y.dtype == x.dtype == _FLOAT:
+        return np.arctan2(y, x)                      # the common case, cheaply
     if np.iscomplexobj(y) or np.iscomplexobj(x):
         y, x = np.asarray(y), np.asarray(x)
         y0, x0 = y.real, x.real
@@ -116,6 +122,8 @@ def atan2(y, x):
 
 
 def _hypot(x, y):
+    if type(y) is np.ndarray and type(x) is np.ndarray and y.dtype == x.dtype == _FLOAT:
+        return np.hypot(x, y)
     if np.iscomplexobj(x) or np.iscomplexobj(y):
         return np.sqrt(x * x + y * y)
     return np.hypot(x, y)
@@ -145,7 +153,8 @@ def _broadcast(*arrays):
 
 
 def _vec(x, name="vector"):
-    x = _num(x)
+    if type(x) is not np.ndarray or x.dtype not in _NUM_DTYPES:    # (_num inlined)
+        x = _num(x)
     if x.ndim not in (1, 2) or x.shape[-1] != 3:
         raise UsageError(f"{name} must be shaped (3,) or (N, 3), got {x.shape}")
     return x
@@ -153,7 +162,8 @@ def _vec(x, name="vector"):
 
 def _scalar_out(x):
     """0-d arrays -> numpy scalar; everything else unchanged."""
-    x = _num(x)
+    if type(x) is not np.ndarray or x.dtype not in _NUM_DTYPES:    # (_num inlined)
+        x = _num(x)
     return x[()] if x.ndim == 0 else x
 
 
@@ -192,7 +202,7 @@ def downward_in_plane(a_hat):
     ``a_hat`` is vertical.
     """
     a = _vec(a_hat, "a_hat")
-    p = _Z - _dot(a, _Z)[..., None] * a
+    p = _Z - a[..., 2:] * a                          # z - (z.a) a
     return -_unit(p)
 
 
@@ -216,8 +226,10 @@ def heading(a_hat, sigma):
     Horizontal, points forward (+X) for an unsteered wheel on either side.
     """
     a = _vec(a_hat, "a_hat")
-    s = _sigma(sigma)
-    return np.asarray(s)[..., None] * _unit(_cross(a, _Z))
+    s = np.asarray(_sigma(sigma))[..., None]
+    axz = np.zeros(a.shape, a.dtype)                 # a x z = (a_y, -a_x, 0)
+    axz[..., 0], axz[..., 1] = a[..., 1], -a[..., 0]
+    return s * _unit(axz)
 
 
 def horizontal_spin_axis(a_hat):
@@ -317,6 +329,21 @@ def kingpin_offset_at_wheel_centre(W, L, e_hat, a_hat):
     return _scalar_out(_dot(W - P, horizontal_spin_axis(a_hat)))
 
 
+def steer_axis_offsets(W, C, L, e_hat, a_hat, sigma, z_g):
+    """(G, scrub radius, mechanical trail, kingpin offset) [m] at once:
+    :func:`steer_axis_ground_point`, :func:`scrub_radius`,
+    :func:`mechanical_trail` and :func:`kingpin_offset_at_wheel_centre`
+    sharing the horizontal spin axis ``a_g`` (the heading is
+    ``sigma*(a_g,y, -a_g,x, 0)``)."""
+    W, C = _vec(W, "W"), _vec(C, "C")
+    a_g = horizontal_spin_axis(a_hat)
+    G = _axis_at_height(L, e_hat, z_g)
+    P = _axis_at_height(L, e_hat, W[..., 2])
+    CG = C - G
+    trail = -np.asarray(_sigma(sigma)) * (CG[..., 0] * a_g[..., 1] - CG[..., 1] * a_g[..., 0])
+    return G, _scalar_out(_dot(CG, a_g)), _scalar_out(trail), _scalar_out(_dot(W - P, a_g))
+
+
 # --------------------------------------------------------------------------
 # gradients against wheel travel s (chain rule on the angle formulas)
 # --------------------------------------------------------------------------
@@ -347,6 +374,23 @@ def toe_rate(a_hat, da_ds, sigma):
         r = s * (a[..., 1] * da[..., 0] - a[..., 0] * da[..., 1]) / (
             a[..., 0] ** 2 + a[..., 1] ** 2)
     return _scalar_out(r)
+
+
+def wheel_angles_and_rates(a_hat, da_ds, sigma):
+    """(camber, toe, camber rate, toe rate) [rad, rad, rad/m, rad/m] at once:
+    :func:`camber`, :func:`toe`, :func:`camber_rate` and :func:`toe_rate`
+    sharing the spin axis' horizontal length."""
+    a = _vec(a_hat, "a_hat")
+    da = _vec(da_ds, "da_ds")
+    s = _sigma(sigma)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    rho2 = a0 ** 2 + a1 ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gain = -(da[..., 2] * rho2 - a2 * (a0 * da[..., 0] + a1 * da[..., 1])) / (
+            (rho2 + a2 ** 2) * np.sqrt(rho2))
+        steer = s * (a1 * da[..., 0] - a0 * da[..., 1]) / rho2
+    return (_scalar_out(-atan2(a2, _hypot(a0, a1))), _scalar_out(atan2(a0, s * a1)),
+            _scalar_out(gain), _scalar_out(steer))
 
 
 def caster_rate(e_hat, de_ds):
@@ -412,7 +456,7 @@ def screw_axis(omega, v_P, P, omega_tol=1e-12):
         point = P + _cross(w, v) / w2[..., None]
         direction = w / n[..., None]
         pitch = _dot(w, v) / w2
-    if np.all(rot):                                  # no pure translation: skip the masks
+    if rot.all():                                  # no pure translation: skip the masks
         return point, direction, _scalar_out(pitch)
     vdir = _unit(v)
     point = np.where(rot[..., None], point, np.nan)
@@ -444,7 +488,7 @@ def front_view_instant_centre(omega, v_W, W, tol=1e-12):
         out[..., 1] = W[..., 1] - v[..., 2] / w[..., 0]
         out[..., 2] = W[..., 2] + v[..., 1] / w[..., 0]
     ok = np.abs(w[..., 0]) > tol
-    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
+    return out if ok.all() else np.where(ok[..., None], out, np.nan)
 
 
 def side_view_instant_centre(omega, v_W, W, tol=1e-12):
@@ -462,7 +506,7 @@ def side_view_instant_centre(omega, v_W, W, tol=1e-12):
         out[..., 1] = W[..., 1]
         out[..., 2] = W[..., 2] - v[..., 0] / w[..., 1]
     ok = np.abs(w[..., 1]) > tol
-    return out if np.all(ok) else np.where(ok[..., None], out, np.nan)
+    return out if ok.all() else np.where(ok[..., None], out, np.nan)
 
 
 def point_velocity(omega, v_W, W, P):
@@ -480,20 +524,28 @@ def contact_point_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
     ``dzg_ds`` the ground-height rate (scalar or (N,); ``v_W[z]`` on a rig
     whose wheel pad follows the wheel, so that ``dC_z = dz_g``).
     """
+    return contact_point_and_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds)[1]
+
+
+def contact_point_and_rate(W, a_hat, z_g, v_W, da_ds, dzg_ds):
+    """(:func:`contact_point`, :func:`contact_point_rate`) at once [m, m/m],
+    sharing the wheel plane's downward direction."""
     a = _vec(a_hat, "a_hat")
     da = _vec(da_ds, "da_ds")
     v = _vec(v_W, "v_W")
     W = _vec(W, "W")
-    p = _Z - _dot(a, _Z)[..., None] * a
-    dp = -da[..., 2][..., None] * a - a[..., 2][..., None] * da
+    p = _Z - a[..., 2:] * a
+    dp = -da[..., 2:] * a - a[..., 2:] * da
     n = _norm(p)[..., None]
-    u = p / n
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = p / n
     d, dd = -u, -(dp - u * _dot(u, dp)[..., None]) / n
     gap = _num(z_g) - W[..., 2]
     dgap = _num(dzg_ds) - v[..., 2]
     t = gap / d[..., 2]
     dt = (dgap * d[..., 2] - gap * dd[..., 2]) / d[..., 2] ** 2
-    return v + np.asarray(dt)[..., None] * d + np.asarray(t)[..., None] * dd
+    t, dt = np.asarray(t)[..., None], np.asarray(dt)[..., None]
+    return W + t * d, v + dt * d + t * dd
 
 
 def roll_centre_height(C, dC_ds):
@@ -561,8 +613,7 @@ def anti_percent(share, tan_theta, wheelbase, cg_height):
     ``cg_height`` h [m] above ground.  100 % means the suspension carries the
     whole longitudinal load transfer of the axle without deflecting.
     """
-    b, t, L, h = (_num(a) for a in (share, tan_theta, wheelbase, cg_height))
-    return _scalar_out(100.0 * b * t * L / h)
+    return _scalar_out(100.0 * _num(share) * _num(tan_theta) * _num(wheelbase) / _num(cg_height))
 
 
 def pitch_centre(C_f, tan_f, C_r, tan_r):
@@ -630,7 +681,7 @@ def rpy_from_rotation(R, gimbal_tol=1e-9):
     cy = _hypot(R[..., 0, 0], R[..., 1, 0])
     phi_y = atan2(-R[..., 2, 0], cy)
     lock = cy.real <= gimbal_tol
-    if not np.any(lock):                             # no gimbal lock: skip the masks
+    if not lock.any():                               # no gimbal lock: skip the masks
         return (_scalar_out(atan2(R[..., 2, 1], R[..., 2, 2])), _scalar_out(phi_y),
                 _scalar_out(atan2(R[..., 1, 0], R[..., 0, 0])))
     phi_x = np.where(lock, 0.0, atan2(R[..., 2, 1], R[..., 2, 2]))

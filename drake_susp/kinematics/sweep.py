@@ -20,7 +20,8 @@ from drake_susp.kinematics.closure import AXIS_POINTS, Driver, axes_rate, line_l
 from drake_susp.kinematics.continuation import March, _point
 from drake_susp.kinematics.position import SolveOptions
 from drake_susp.kinematics.travel import TRAVEL_MODES, MakeTravelProblem, check_mode
-from drake_susp.core.errors import UsageError
+from drake_susp.core.errors import AssemblyError, UsageError
+from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
 
 __all__ = ["KinematicSweepResult", "RunKinematicSweep", "SWEEP_MODES", "SOLVERS"]
 
@@ -97,8 +98,6 @@ def RunKinematicSweep(model, values, mode="parallel", options=SolveOptions(), pr
     if solver not in SOLVERS:
         raise UsageError(f"solver '{solver}' is not one of {SOLVERS}")
     if solver == "batched":
-        from drake_susp.core.errors import AssemblyError
-        from drake_susp.kinematics.batched import RunBatchedSweep, batched_applies
         if batched_applies(model, mode, heave):
             try:
                 result = RunBatchedSweep(model, values, mode, options, poses)
@@ -300,27 +299,28 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     sigma = w.sigma
     a_B = w.spin_axis          # guided body is world-aligned at design
     R = raw["R"]
-    a = np.einsum("nij,j->ni", R, a_B)
+    a = (R.reshape(-1, 3) @ a_B).reshape(-1, 3)      # R a_B, one 2-D product
     omega = raw["omega"]
     da = km._cross(omega, a)
     W = raw[f"W_{w.side}"]
     vW = raw[f"vW_{w.side}"]
     i0 = ref
     z_g = W[:, 2] - w.loaded_radius           # the rig's wheel pad follows the wheel
-    C = km.contact_point(W, a, z_g)
+    C, dC = km.contact_point_and_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols = {}
-    cols["camber_deg"] = km.camber(a) * _DEG
-    cols["toe_deg"] = km.toe(a, sigma) * _DEG
+    camber, toe, camber_rate, toe_rate = km.wheel_angles_and_rates(a, da, sigma)
+    cols["camber_deg"] = camber * _DEG
+    cols["toe_deg"] = toe * _DEG
     cols["camber_change_deg"] = cols["camber_deg"] - cols["camber_deg"][i0]
     cols["toe_change_deg"] = cols["toe_deg"] - cols["toe_deg"][i0]
     if steer:
         h = km.heading(a, sigma)
         cols["steer_angle_deg"] = np.degrees(np.arctan2(h[:, 1], h[:, 0]))   # ISO yaw, left +
-        cols["toe_per_rack_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
-        cols["camber_per_rack_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
+        cols["toe_per_rack_deg_per_mm"] = toe_rate * _DEG * 1e-3
+        cols["camber_per_rack_deg_per_mm"] = camber_rate * _DEG * 1e-3
     else:
-        cols["camber_gain_deg_per_mm"] = km.camber_rate(a, da) * _DEG * 1e-3
-        cols["bump_steer_deg_per_mm"] = km.toe_rate(a, da, sigma) * _DEG * 1e-3
+        cols["camber_gain_deg_per_mm"] = camber_rate * _DEG * 1e-3
+        cols["bump_steer_deg_per_mm"] = toe_rate * _DEG * 1e-3
     e = L = de = None
     gb = spec.guided
     if gb.kingpin:
@@ -335,12 +335,12 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
         e = direction * np.sign(direction[:, 2].real)[:, None]
         L = point
     if e is not None:
-        G = km.steer_axis_ground_point(L, e, z_g)
+        G, scrub, trail, offset = km.steer_axis_offsets(W, C, L, e, a, sigma, z_g)
         cols["caster_deg"] = km.caster(e) * _DEG
         cols["kpi_deg"] = km.kingpin_inclination(e, sigma) * _DEG
-        cols["scrub_radius_mm"] = km.scrub_radius(C, G, a) * 1e3
-        cols["trail_mm"] = km.mechanical_trail(G, C, a, sigma) * 1e3
-        cols["kingpin_offset_mm"] = km.kingpin_offset_at_wheel_centre(W, L, e, a) * 1e3
+        cols["scrub_radius_mm"] = scrub * 1e3
+        cols["trail_mm"] = trail * 1e3
+        cols["kingpin_offset_mm"] = offset * 1e3
         if de is not None and not steer:
             cols["caster_gain_deg_per_mm"] = km.caster_rate(e, de) * _DEG * 1e-3
     dW = W - W[i0]
@@ -360,19 +360,18 @@ def _corner_columns(raw, spec, model, steer=False, params=None, ref=0):
     cols["jacobian_rcond"] = raw["rcond"]
     if steer:
         return cols
-    cols.update(_centre_columns(omega, vW, W, a, da, C, z_g, spec.extra.get("vehicle")))
+    cols.update(_centre_columns(omega, vW, W, C, dC, z_g, spec.extra.get("vehicle")))
     cols.update(_rate_columns(raw, spec, model, C, params))
     return cols
 
 
-def _centre_columns(omega, vW, W, a, da, C, z_g, vehicle):
+def _centre_columns(omega, vW, W, C, dC, z_g, vehicle):
     """Instant centres, roll centre, swing arms and anti-geometry
     (conventions.md): FVIC from omega_x alone, SVIC from omega_y alone, the
-    roll centre from the contact point's front-view velocity."""
+    roll centre from the contact point's front-view velocity ``dC``."""
     cols = {}
     fvic = km.front_view_instant_centre(omega, vW, W)
     svic = km.side_view_instant_centre(omega, vW, W)
-    dC = km.contact_point_rate(W, a, z_g, vW, da, vW[:, 2])   # pad follows the wheel
     cols["fvic_y_mm"] = fvic[:, 1] * 1e3
     cols["fvic_z_mm"] = (fvic[:, 2] - z_g) * 1e3
     cols["svic_x_mm"] = svic[:, 0] * 1e3
@@ -407,18 +406,14 @@ def _rate_columns(raw, spec, model, C, s):
     springs = [sp.name for sp in model.springs if sp.is_spring]
     if not springs or s is None:
         return {}
-    s_unique, inverse = np.unique(s, return_inverse=True)
+    d_ds = _gradient_stencil(s)
     load = np.zeros(len(s))
     rate = np.zeros(len(s))
     for name in springs:
         f = elements[name]
         force = f.stiffness * (raw[f"len_{name}"] - f.free_length)     # tension positive
         MR = raw[f"rate_{name}"]
-        dMR = np.full(len(s), np.nan)
-        if len(s_unique) > 2:
-            MR_unique = np.zeros(len(s_unique))
-            MR_unique[inverse] = MR
-            dMR = np.gradient(MR_unique, s_unique, edge_order=2)[inverse]
+        dMR = d_ds(MR)
         load += force * MR
         rate += km.wheel_rate(f.stiffness, MR, force, dMR)
     cols = {"wheel_load_N": load, "wheel_rate_N_per_mm": rate * 1e-3}
@@ -428,6 +423,49 @@ def _rate_columns(raw, spec, model, C, s):
     track = 2.0 * np.abs(C[:, 1])
     cols["roll_stiffness_Nm_per_deg"] = km.roll_stiffness(track, rate) * np.pi / 180.0
     return cols
+
+
+_STENCIL = np.arange(3)
+
+
+def _gradient_stencil(s):
+    """d/ds over the distinct values of the sweep parameters ``s`` (N,):
+    the function y (N,) -> np.gradient(y at the sorted distinct s, those s,
+    edge_order=2) read back at every point (a repeated s takes the value of
+    its last occurrence), all nan with fewer than three distinct values.
+    numpy's non-uniform formulas, written as three neighbours and weights
+    per point (np.unique and np.gradient cost ten times more on a sweep)."""
+    n = len(s)
+    order = s.argsort(kind="stable")
+    ss = s[order]
+    new = np.empty(n + 1, bool)               # ss[j] starts a new distinct value
+    new[0] = new[n] = True
+    np.not_equal(ss[1:], ss[:-1], out=new[1:n])
+    last = new[1:].nonzero()[0]               # the last of each group in ss
+    m = len(last)
+    if m < 3:
+        return lambda y: np.full(n, np.nan)
+    x = ss[last]
+    rep = order[last]                          # the point each distinct value is read from
+    h = x[1:] - x[:-1]
+    w = np.empty((m, 3))
+    nbr = np.empty((m, 3), int)
+    dx1, dx2 = h[:-1], h[1:]
+    w[1:-1, 0] = -dx2 / (dx1 * (dx1 + dx2))
+    w[1:-1, 1] = (dx2 - dx1) / (dx1 * dx2)
+    w[1:-1, 2] = dx1 / (dx2 * (dx1 + dx2))
+    nbr[1:-1] = np.arange(m - 2)[:, None] + _STENCIL
+    dx1, dx2 = h[0], h[1]
+    w[0] = (-(2.0 * dx1 + dx2) / (dx1 * (dx1 + dx2)), (dx1 + dx2) / (dx1 * dx2),
+            -dx1 / (dx2 * (dx1 + dx2)))
+    dx1, dx2 = h[-2], h[-1]
+    w[-1] = (dx2 / (dx1 * (dx1 + dx2)), -(dx2 + dx1) / (dx1 * dx2),
+             (2.0 * dx2 + dx1) / (dx2 * (dx1 + dx2)))
+    nbr[0], nbr[-1] = (0, 1, 2), (m - 3, m - 2, m - 1)
+    group = np.empty(n, int)                   # distinct-value index of every point
+    group[order] = new[:n].cumsum() - 1
+    idx, w = rep[nbr[group]], w[group]
+    return lambda y: w[:, 0] * y[idx[:, 0]] + w[:, 1] * y[idx[:, 1]] + w[:, 2] * y[idx[:, 2]]
 
 
 def _axle_columns(raw, wheels, mode=None, ref=0):
