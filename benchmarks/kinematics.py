@@ -220,6 +220,25 @@ def _best_interleaved(fns, reps):
     return best
 
 
+def _best_blocks(fns, rounds, block=5):
+    """Steady-state time [s] of each function: in each of ``rounds``
+    interleaved rounds every function runs ``block`` times in a row; the
+    best of the calls after the first of each block.  Both solvers are
+    measured the same way, as a study runs them (one sweep after another),
+    while the interleaving shares the machine's load between them."""
+    for f in fns:
+        f()
+    best = [np.inf] * len(fns)
+    for _ in range(rounds):
+        for i, f in enumerate(fns):
+            f()
+            for _ in range(block - 1):
+                t0 = time.perf_counter()
+                f()
+                best[i] = min(best[i], time.perf_counter() - t0)
+    return best
+
+
 def _batched_vs_exudyn(reps, missed):
     """The batched solver against Exudyn on five_link, 1001 and 101 points."""
     print()
@@ -234,11 +253,14 @@ def _batched_vs_exudyn(reps, missed):
         return
     model = MakeSuspensionModel("five_link")
     ex = ExudynFiveLink(model.spec)
+    k = max(reps, 30)
     print(f"  Exudyn {exudyn.__version__}; drake_susp RunKinematicSweep(solver='batched', "
-          "poses=False), K&C columns and the plant's sampled residual check included; "
-          f"best of {max(reps, 30)} interleaved runs")
-    print(f"  {'points':>6}{'batched ms/pt':>15}{'drake ms/pt':>13}{'Exudyn ms/pt':>14}"
-          f"{'Exudyn/batched':>16}{'target':>8}{'':>6}{'|dp| m':>10}{'|dR|':>10}")
+          "poses=False), K&C columns and the plant's sampled residual check included")
+    print(f"  steady: each solver 5 sweeps in a row, best of the last 4, {k} interleaved rounds "
+          "(the target); after-plant: one call each, in turn with the plant route, best of "
+          f"{k} (caches evicted by the Drake sweep before every call)")
+    print(f"  {'points':>6}{'batched ms/pt':>15}{'Exudyn ms/pt':>14}{'Exudyn/batched':>16}"
+          f"{'target':>8}{'':>6}{'after-plant':>13}{'drake ms/pt':>13}{'|dp| m':>10}{'|dR|':>10}")
     from drake_susp.kinematics import batched
     from drake_susp.kinematics.position import SolveOptions
     closure = batched.MinimalClosure(model.spec, "parallel")
@@ -247,11 +269,13 @@ def _batched_vs_exudyn(reps, missed):
     for n, target in ((1001, TARGET_EXUDYN_1001), (101, TARGET_EXUDYN_101)):
         travel = np.linspace(-TRAVEL_MM, TRAVEL_MM, n) * 1e-3
         s = np.concatenate([[0.0], travel])
-        tb, td, te, ts = _best_interleaved(
-            [lambda: RunKinematicSweep(model, travel, poses=False, solver="batched"),
-             lambda: RunKinematicSweep(model, travel, poses=False, solver="drake"),
-             lambda: ex.Sweep(travel),
-             lambda: batched.SolveMinimalSweep(closure, s, p0, R0)], max(reps, 30))
+        run_batched = lambda: RunKinematicSweep(model, travel, poses=False, solver="batched")
+        run_exudyn = lambda: ex.Sweep(travel)
+        run_solve = lambda: batched.SolveMinimalSweep(closure, s, p0, R0)
+        cb, td, ce = _best_interleaved(
+            [run_batched, lambda: RunKinematicSweep(model, travel, poses=False, solver="drake"),
+             run_exudyn], k)
+        tb, te, ts = _best_blocks([run_batched, run_exudyn, run_solve], k)
         solve_only[n] = (ts, te)
         res = RunKinematicSweep(model, travel, poses=True, solver="batched")
         X = res.body_poses[model.guided]
@@ -265,8 +289,9 @@ def _batched_vs_exudyn(reps, missed):
             missed.append(f"batched 1001 points {tb / n * 1e3:.4f} ms/pt > {TARGET_BATCHED_MS}")
         if ratio < target:
             missed.append(f"{n} points {ratio:.2f}x Exudyn < {target:g}x")
-        print(f"  {n:>6}{tb / n * 1e3:>15.4f}{td / n * 1e3:>13.4f}{te / n * 1e3:>14.4f}"
-              f"{ratio:>15.2f}x{target:>7.1f}x{'PASS' if ok else 'FAIL':>6}{dp:>10.1e}{dR:>10.1e}")
+        print(f"  {n:>6}{tb / n * 1e3:>15.4f}{te / n * 1e3:>14.4f}{ratio:>15.2f}x"
+              f"{target:>7.1f}x{'PASS' if ok else 'FAIL':>6}{ce / cb:>12.2f}x"
+              f"{td / n * 1e3:>13.4f}{dp:>10.1e}{dR:>10.1e}")
     print(f"  (target at 1001 points also <= {TARGET_BATCHED_MS} ms/pt; |dp|, |dR|: largest "
           "difference of the carrier position [m] and rotation-matrix entries from Exudyn's)")
     for n, (ts, te) in solve_only.items():
