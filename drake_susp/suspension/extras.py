@@ -10,11 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drake_susp.core.geometry import frame_with_z, rs_arm_frame
 
 __all__ = ["VehicleData", "BushingSpec", "ALIGNMENT_KEYS", "VEHICLE_KEYS", "BUSHING_KEYS",
-           "parse_alignment", "parse_vehicle", "parse_bushings", "spin_axis_from_alignment",
-           "link_frame"]
+           "parse_alignment", "parse_vehicle", "parse_bushings", "spin_axis_from_alignment"]
 
 #: Wheel keys for the static alignment [deg] (ISO signs: camber top outboard,
 #: toe-in positive).
@@ -142,17 +140,6 @@ def parse_vehicle(p, raw):
                        c_t)
 
 
-def link_frame(link, points):
-    """Frame of a link at design (3x3, columns in ISO): SS rod z along the
-    rod from chassis to guided body; RS arm x along the hinge, z toward the
-    apex (as the topology builds them)."""
-    P = [points[n] for n in link.chassis]
-    G = [points[n] for n in link.guided]
-    if link.type == "RS":
-        return rs_arm_frame(P[0], P[1], G[0])[0]
-    return frame_with_z(G[0] - P[0])
-
-
 def parse_bushings(p, raw, links):
     """The optional ``bushings`` list -> tuple of :class:`BushingSpec`.
 
@@ -160,7 +147,9 @@ def parse_bushings(p, raw, links):
     ``frame`` 'link' (the link's frame: z along the rod, or for an RS arm x
     along the hinge and z toward the apex) or 'chassis' (ISO axes),
     ``translational_stiffness`` [N/(length unit)] x3 and
-    ``rotational_stiffness`` [N*(length unit)/rad] x3 in that frame."""
+    ``rotational_stiffness`` [N*(length unit)/rad] x3 in that frame.
+    ``p`` is the loader's parser after its links, whose ``link_frames`` hold
+    those frames."""
     entries = raw.get("bushings") or []
     if not isinstance(entries, list):
         p.fail("bushings", "expected a list")
@@ -185,11 +174,7 @@ def parse_bushings(p, raw, links):
         frame = p.text(b.get("frame", "link"), f"{where}.frame", choices=("link", "chassis"))
         if frame not in ("link", "chassis"):
             p.fail(f"{where}.frame", f"'{frame}' is not 'link' or 'chassis'")
-        if frame == "link":
-            frames = getattr(p, "link_frames", {})
-            R = frames[link] if link in frames else link_frame(l, p.points)
-        else:
-            R = np.eye(3)
+        R = p.link_frames[link] if frame == "link" else np.eye(3)
         k_unit, kr_unit = p.unit_scale["stiffness"], p.unit_scale["torsional_stiffness"]
         kt = p.vector(p.require(b, "translational_stiffness", where),
                       f"{where}.translational_stiffness", 3, "stiffness", k_unit) * k_unit

@@ -454,7 +454,7 @@ class _Parser(Checker):
                 self.fail(f"{where}.top_mount", "only 'universal' is supported (a spherical "
                           "top mount leaves the strut spin as a passive mobility)")
             links.append(Link(name, kind, chassis, guided_pts, mass, com, I, steer, top))
-            if kind != "SC":     # the frame extras.link_frame defines, kept for the bushings
+            if kind != "SC":     # the bushings' 'link' frame (SC bushings are refused)
                 self.link_frames[name] = rod_frame
         self.check_inertias(inertias)
         return links

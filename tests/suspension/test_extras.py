@@ -105,3 +105,21 @@ def test_bushing_frames_and_units():
     np.testing.assert_allclose(b.R_WF.T @ b.R_WF, np.eye(3), atol=1e-12)
     np.testing.assert_allclose(b.k_translational, [1.5e6, 8e6, 8e6])
     np.testing.assert_allclose(b.k_rotational, [50.0, 500.0, 500.0])
+
+
+def test_ss_rod_bushing_frame_is_along_the_rod():
+    """Link frame of an SS rod: z from its chassis point to its guided point,
+    right-handed and orthonormal."""
+    spec = load_suspension("five_link")
+    links = {l.name: l for l in spec.links}
+    checked = 0
+    for b in spec.extra["bushings"]:
+        link = links[b.link]
+        if b.frame != "link" or link.type != "SS":
+            continue
+        rod = spec.point(link.guided[0]) - spec.point(link.chassis[0])
+        np.testing.assert_allclose(b.R_WF[:, 2], rod / np.linalg.norm(rod), atol=1e-12)
+        np.testing.assert_allclose(b.R_WF.T @ b.R_WF, np.eye(3), atol=1e-12)
+        assert np.linalg.det(b.R_WF) > 0
+        checked += 1
+    assert checked > 0
