@@ -9,13 +9,19 @@ import math
 
 import numpy as np
 
-__all__ = ["frame_with_z", "rotation_between", "rs_arm_frame"]
+__all__ = ["norm3", "frame_with_z", "rotation_between", "rs_arm_frame"]
+
+
+def norm3(v):
+    """Euclidean norm of the 3-vector ``v`` (float ndarray) as
+    np.linalg.norm computes it, sqrt(v . v), without its call overhead."""
+    return math.sqrt(v @ v)
 
 
 def _unit(v):
     """(unit vector of ``v`` as three floats, |v|) for a float ndarray ``v``;
-    |v| = sqrt(v . v), as np.linalg.norm computes it; NaNs for a zero v."""
-    n = math.sqrt(v @ v)
+    NaNs for a zero v."""
+    n = norm3(v)
     if n == 0.0:                        # as numpy's 0/0
         return (math.nan,) * 3, 0.0
     a, b, c = v.tolist()
@@ -56,7 +62,7 @@ def rotation_between(a, b):
     b, _ = _unit(np.asarray(b, float))
     v = np.array(_cross(a, b))
     c = np.array(a) @ np.array(b)
-    if math.sqrt(v @ v) < 1e-12:
+    if norm3(v) < 1e-12:
         if c > 0:
             return np.eye(3)
         R = frame_with_z(a)

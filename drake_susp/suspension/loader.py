@@ -5,12 +5,11 @@ inertia is converted here, once, to SI in ISO 8855 axes.  Every problem is
 reported as one :class:`SuspensionDataError` naming the file and the field.
 """
 
-import math
 from pathlib import Path
 
 import numpy as np
 
-from drake_susp.core.geometry import frame_with_z, rotation_between, rs_arm_frame
+from drake_susp.core.geometry import frame_with_z, norm3, rotation_between, rs_arm_frame
 from drake_susp.core.schema import Checker, describe_value
 from drake_susp.core.units import INERTIA_UNITS, LENGTH_UNITS, axes_matrix, derived_unit, to_si
 from drake_susp.core.yamlio import (INHERIT_ALIASES, INHERIT_KEY, read_with_extends,
@@ -278,9 +277,9 @@ class _Parser(Checker):
             self.check_keys(steering, {"rack_direction"}, "steering")
             rack = self.direction(self.require(steering, "rack_direction", "steering"),
                                   "steering.rack_direction")
-            if _norm(rack) < 1e-12:
+            if norm3(rack) < 1e-12:
                 self.fail("steering.rack_direction", "zero vector")
-            rack = rack / _norm(rack)
+            rack = rack / norm3(rack)
         if any(l.steer for l in links) and rack is None:
             self.fail("steering.rack_direction", "missing although a link has steer: true")
         source = raw.get("source") or {}
@@ -351,9 +350,9 @@ class _Parser(Checker):
             a = parse_alignment(self, w, ww, sigma)
             if a is None:
                 a = self.direction(self.require(w, "spin_axis", ww), f"{ww}.spin_axis")
-            if _norm(a) < 1e-12:
+            if norm3(a) < 1e-12:
                 self.fail(f"{ww}.spin_axis", "zero vector")
-            a = a / _norm(a)
+            a = a / norm3(a)
             if sigma * a[1] <= 0:
                 self.fail(f"{ww}.spin_axis", "must point outboard")
             r = self.number(self.require(w, "loaded_radius", ww), f"{ww}.loaded_radius",
@@ -410,7 +409,7 @@ class _Parser(Checker):
             P = [self.points[n] for n in chassis]
             G = [self.points[n] for n in guided_pts]
             if kind == "RS":
-                if _norm(P[1] - P[0]) < _MIN_LINK_LENGTH:
+                if norm3(P[1] - P[0]) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.chassis", "the two axis points coincide (zero-length axis)")
                 R_arm, length = rs_arm_frame(P[0], P[1], G[0])
                 if length < _MIN_LINK_LENGTH:
@@ -420,22 +419,22 @@ class _Parser(Checker):
                 default_com = (P[0] + P[1] + G[0]) / 3
             elif kind == "SC":
                 axis = G[1] - G[0]
-                if _norm(axis) < _MIN_LINK_LENGTH:
+                if norm3(axis) < _MIN_LINK_LENGTH:
                     self.fail(f"{where}.guided", "the two strut-axis points coincide")
-                length = _norm(P[0] - G[0])
+                length = norm3(P[0] - G[0])
                 rod_frame = frame_with_z(P[0] - G[0]) if length > 0 else None
                 default_com = (P[0] + G[1]) / 2
-                u = axis / _norm(axis)
+                u = axis / norm3(axis)
                 off = P[0] - G[0] - u * ((P[0] - G[0]) @ u)
-                if _norm(off) > _MAX_STRUT_OFFSET:
+                if norm3(off) > _MAX_STRUT_OFFSET:
                     self.fail(f"{where}.chassis", f"top mount {chassis[0]} lies "
-                              f"{_norm(off) * 1e3:.3f} mm off the strut axis "
+                              f"{norm3(off) * 1e3:.3f} mm off the strut axis "
                               f"{guided_pts[0]}-{guided_pts[1]} (tolerance "
                               f"{_MAX_STRUT_OFFSET * 1e3:g} mm)")
                 if any(x.type == "SC" for x in links):
                     self.fail(f"{where}.type", "the template takes one SC strut")
             else:
-                length = _norm(G[0] - P[0])
+                length = norm3(G[0] - P[0])
                 rod_frame = frame_with_z(G[0] - P[0]) if length > 0 else None
                 default_com = (P[0] + G[0]) / 2
             if length < _MIN_LINK_LENGTH:
@@ -506,15 +505,10 @@ class _Parser(Checker):
                 c = self.number(self.require(f, "damping", where), f"{where}.damping",
                                 "damping", self.unit_scale["damping"], nonnegative=True,
                                 unit_text=self.units["damping"])
-            if _norm(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
+            if norm3(self.points[chassis] - self.points[point]) < _MIN_LINK_LENGTH:
                 self.fail(where, "zero length between its end points")
             out.append(ForceElement(name, kind, chassis, body, point, None, k, L0, c))
         return out
-
-
-def _norm(v):
-    """Euclidean norm of a 3-vector (as np.linalg.norm computes it)."""
-    return math.sqrt(v @ v)
 
 
 def _tensor(t):

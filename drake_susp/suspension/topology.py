@@ -21,14 +21,13 @@ Template:
   joint along the rack direction; the rack is locked during kinematics.
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from drake_susp.core.elements import Bushing, SpringDamper
 from drake_susp.core.errors import SuspensionDataError
-from drake_susp.core.geometry import frame_with_z, rs_arm_frame
+from drake_susp.core.geometry import frame_with_z, norm3, rs_arm_frame
 
 __all__ = ["BodyDef", "JointDef", "BallDef", "Topology", "MakeTopology", "pose", "GROUND",
            "RACK"]
@@ -153,7 +152,7 @@ def MakeTopology(spec):
         if link.type == "SS":
             r = G[0] - P[0]
             R = frame_with_z(r)
-            length = math.sqrt(r @ r)
+            length = norm3(r)
             X_WB = pose(R, P[0])
             # the parent (ground or rack) is at the world origin at design: X_PF = X_WB
             parent = rack_parent if link.steer else GROUND
@@ -178,7 +177,7 @@ def MakeTopology(spec):
         else:  # SC
             top, lower, upper = P[0], G[0], G[1]
             a = upper - lower
-            z = a / math.sqrt(a @ a)
+            z = a / norm3(a)
             R = frame_with_z(z)
             X_WS = pose(R, top)
             on_axis = lower + z * ((top - lower) @ z)      # top mount projected on the axis
@@ -218,7 +217,7 @@ def MakeTopology(spec):
             p_BQ = hp[f.point] - g.origin
         body.points.setdefault(f.point, p_BQ)
         r = hp[f.point] - hp[f.chassis]
-        length = math.sqrt(r @ r)
+        length = norm3(r)
         springs.append(SpringDamper(
             f.name, GROUND, hp[f.chassis].copy(), f.body, p_BQ,
             stiffness_N_per_m=f.stiffness, damping_N_s_per_m=f.damping,
