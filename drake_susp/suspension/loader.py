@@ -256,12 +256,8 @@ class _Parser(Checker):
         self.mapping(hp, "hardpoints", example="name: [x, y, z]")
         if not hp:
             self.fail("hardpoints", "expected a non-empty mapping of name: [x, y, z]")
-        for k, v in hp.items():
-            self.numbers(v, f"hardpoints.{k}", 3, "length", self.scale)
-        source = np.array(list(hp.values()), float).reshape(-1, 3)
-        iso = source @ self.T.T * self.scale    # T is a signed permutation: exact
-        self.source_points = dict(zip(hp, source))
-        self.points = dict(zip(hp, iso))
+        self.source_points = {k: self.vector(v, f"hardpoints.{k}") for k, v in hp.items()}
+        self.points = {k: self.to_iso(v) for k, v in self.source_points.items()}
         guided = self.guided_body(self.require(raw, "guided_body", ""))
         sides = sorted(w.side for w in guided.wheels)
         if (len(sides) != 1) if template == "independent" else (sides != ["left", "right"]):
