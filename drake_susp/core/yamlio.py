@@ -151,31 +151,23 @@ _DECIMAL_FLOAT = re.compile(r"[-+]?[0-9]+\.[0-9]*(?:[eE][-+][0-9]+)?\Z").match
 _DECIMAL_INT = re.compile(r"[-+]?(?:0|[1-9][0-9]*)\Z").match
 
 
-def _convert(tag, value, constructor):
-    """Python value of the plain scalar ``value`` resolved to ``tag``."""
-    if tag == _TAG + "float" and "_" not in value and ":" not in value:
-        try:
-            return float(value)
-        except ValueError:
-            pass
-    elif tag == _TAG + "int" and value.lstrip("+-").isdigit() \
-            and (value.lstrip("+-")[0] != "0" or value.lstrip("+-") == "0"):
-        return int(value)
-    elif tag == _TAG + "bool":
-        return _BOOLS[value.lower()]
-    elif tag == _TAG + "null":
-        return None
-    elif tag not in (_TAG + "float", _TAG + "int", _TAG + "timestamp"):
-        raise _Fallback
-    return constructor.yaml_constructors[tag](constructor, yaml.ScalarNode(tag, value))
+#: Implicit tags whose SafeLoader constructors the fast path may call.
+_SCALAR_TAGS = frozenset(_TAG + t for t in ("float", "int", "bool", "null", "timestamp"))
 
 
 def _plain(value, constructor):
-    """Implicitly resolved value of a plain scalar, as SafeLoader resolves it."""
+    """Value of a plain scalar as SafeLoader resolves and constructs it (its
+    implicit-resolver table and constructors); other tags (merge, value, ...)
+    are left to the full route."""
     for tag, regexp in _RESOLVERS.get(value[:1], ()):
         if regexp.match(value):
-            return _convert(tag, value, constructor)
+            if tag not in _SCALAR_TAGS:
+                raise _Fallback
+            return constructor.yaml_constructors[tag](constructor, yaml.ScalarNode(tag, value))
     return value
+
+
+_NO_KEY = object()
 
 
 def _fast_parse(text, max_depth):
@@ -256,9 +248,6 @@ def _fast_parse(text, max_depth):
         raise _Fallback from None
     finally:
         loader.dispose()
-
-
-_NO_KEY = object()
 
 
 def parse_yaml_text(text, source, max_depth=MAX_DEPTH):
