@@ -357,26 +357,21 @@ def read_with_extends(path, kind):
     files of ``kind``; cycles and chains longer than MAX_EXTENDS are
     refused."""
     chain = []
-    seen = set()            # resolved paths, filled once a file extends another
+    path = Path(path)
     while True:
-        path = Path(path)
-        if chain:
-            if not seen:
-                seen.add(chain[0][0].resolve())
-            key = path.resolve()
-            if key in seen:
-                raise SuspensionDataError(chain[-1][0], INHERIT_KEY,
-                                          f"{path.name} extends itself (a cycle)")
-            if len(chain) >= MAX_EXTENDS:
-                raise SuspensionDataError(chain[-1][0], INHERIT_KEY, f"more than "
-                                          f"{MAX_EXTENDS} files extend each other")
-            seen.add(key)
         raw = read_yaml(path)
         chain.append((path, raw))
         target, used = inherit_target(raw, path)
         if target is None:
             return chain[::-1]
         try:
-            path = resolve_data_file(target, kind, relative_to=path)
+            base = Path(resolve_data_file(target, kind, relative_to=path))
         except SuspensionDataError as exc:
             raise SuspensionDataError(path, used, f"base {target!r}: {exc.reason}") from None
+        # paths are resolved only here, for files that extend another
+        if base.resolve() in {p.resolve() for p, _ in chain}:
+            raise SuspensionDataError(path, INHERIT_KEY, f"{base.name} extends itself (a cycle)")
+        if len(chain) >= MAX_EXTENDS:
+            raise SuspensionDataError(path, INHERIT_KEY, f"more than {MAX_EXTENDS} files "
+                                      "extend each other")
+        path = base
