@@ -354,43 +354,30 @@ def camber_rate(a_hat, da_ds):
     travel ``s`` (bump positive).  Exact derivative of :func:`camber`, i.e.
     of ``-asin(a_z/|a|)``; the radial part of ``da_ds`` (if any) is ignored.
     """
-    a = _vec(a_hat, "a_hat")
-    da = _vec(da_ds, "da_ds")
-    rho2 = a[..., 0] ** 2 + a[..., 1] ** 2
-    n2 = rho2 + a[..., 2] ** 2
-    num = da[..., 2] * rho2 - a[..., 2] * (a[..., 0] * da[..., 0] + a[..., 1] * da[..., 1])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return _scalar_out(-num / (n2 * np.sqrt(rho2)))
+    return wheel_angles_and_rates(a_hat, da_ds, 1.0)[2]
 
 
 def toe_rate(a_hat, da_ds, sigma):
     """Bump steer ``d(delta)/ds`` [rad/m], toe-in positive, from ``a_hat`` and
     ``d(a_hat)/ds`` (travel ``s`` bump positive)."""
-    a = _vec(a_hat, "a_hat")
-    da = _vec(da_ds, "da_ds")
-    s = _sigma(sigma)
-    # delta = atan2(a_x, s*a_y):  d = (s*a_y*da_x - a_x*s*da_y)/(a_x^2 + a_y^2)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = s * (a[..., 1] * da[..., 0] - a[..., 0] * da[..., 1]) / (
-            a[..., 0] ** 2 + a[..., 1] ** 2)
-    return _scalar_out(r)
+    return wheel_angles_and_rates(a_hat, da_ds, sigma)[3]
 
 
 def wheel_angles_and_rates(a_hat, da_ds, sigma):
     """(camber, toe, camber rate, toe rate) [rad, rad, rad/m, rad/m] at once:
-    :func:`camber`, :func:`toe`, :func:`camber_rate` and :func:`toe_rate`
-    sharing the spin axis' horizontal length."""
+    :func:`camber`, :func:`toe` and their exact derivatives along ``da_ds``,
+    the two rates sharing the spin axis' horizontal length."""
     a = _vec(a_hat, "a_hat")
     da = _vec(da_ds, "da_ds")
     s = _sigma(sigma)
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
     rho2 = a0 ** 2 + a1 ** 2
     with np.errstate(invalid="ignore", divide="ignore"):
+        # gamma = -asin(a_z/|a|); delta = atan2(a_x, s*a_y)
         gain = -(da[..., 2] * rho2 - a2 * (a0 * da[..., 0] + a1 * da[..., 1])) / (
             (rho2 + a2 ** 2) * np.sqrt(rho2))
         steer = s * (a1 * da[..., 0] - a0 * da[..., 1]) / rho2
-    return (_scalar_out(-atan2(a2, _hypot(a0, a1))), _scalar_out(atan2(a0, s * a1)),
-            _scalar_out(gain), _scalar_out(steer))
+    return camber(a), toe(a, s), _scalar_out(gain), _scalar_out(steer)
 
 
 def caster_rate(e_hat, de_ds):

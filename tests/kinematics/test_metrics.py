@@ -137,9 +137,10 @@ def corner_metrics(W, a, L, e, sigma, z_g=0.0):
 
 @pytest.mark.parametrize("sigma", [1.0, -1.0])
 def test_fused_offsets_and_contact_point_equal_the_single_metrics(sigma):
-    """steer_axis_offsets, contact_point_and_rate and wheel_angles_and_rates
-    (the sweep's shared routes) give the single-metric functions' numbers
-    on random corners."""
+    """steer_axis_offsets and contact_point_and_rate (the sweep's shared
+    routes) give the single-metric functions' numbers on random corners;
+    wheel_angles_and_rates (which camber_rate and toe_rate call) gives the
+    angles' definitions and their central differences."""
     rng = np.random.default_rng(11)
     W, a, L, e = make_left_corner(rng, 30)
     if sigma < 0:
@@ -158,10 +159,16 @@ def test_fused_offsets_and_contact_point_equal_the_single_metrics(sigma):
     np.testing.assert_allclose(offset, m.kingpin_offset_at_wheel_centre(W, L, e, a), rtol=0,
                                atol=1e-15)
     assert np.all(np.abs(trail) > 1e-4)        # a non-trivial check: the offsets are not zero
+    # wheel angles from their definitions, rates by central differences along da
     camber, toe, gain, steer = m.wheel_angles_and_rates(a, da, sigma)
-    for got, ref in ((camber, m.camber(a)), (toe, m.toe(a, sigma)), (gain, m.camber_rate(a, da)),
-                     (steer, m.toe_rate(a, da, sigma))):
-        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
+    n = np.linalg.norm(a, axis=1)
+    h = 1e-6
+    fd = lambda f: (f(a + h * da) - f(a - h * da)) / (2 * h)
+    for got, ref, tol in ((camber, -np.arcsin(a[:, 2] / n), 1e-15),
+                          (toe, np.arctan2(a[:, 0], sigma * a[:, 1]), 1e-15),
+                          (gain, fd(m.camber), 1e-8),
+                          (steer, fd(lambda x: m.toe(x, sigma)), 1e-8)):
+        np.testing.assert_allclose(got, ref, rtol=1e-6 if tol > 1e-15 else 0, atol=tol)
         assert np.all(np.abs(ref) > 1e-6)
 
 
