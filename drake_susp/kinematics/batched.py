@@ -64,32 +64,14 @@ _HEIGHT_ROW = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 
 
 # -- complex-safe small helpers ---------------------------------------------
-def _cross(a, b, axis=-1):
-    """a x b along ``axis`` (-1 or 1; complex-safe, less overhead than np.cross)."""
-    if axis != -1:
-        return np.moveaxis(_cross(np.moveaxis(a, 1, -1), np.moveaxis(b, 1, -1)), -1, 1)
-    shape = a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape)
-    out = np.empty(shape, dtype=np.result_type(a, b))
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    out[..., 0] = a1 * b2 - a2 * b1
-    out[..., 1] = a2 * b0 - a0 * b2
-    out[..., 2] = a0 * b1 - a1 * b0
-    return out
-
-
 _ROLL1, _ROLL2 = np.array([1, 2, 0]), np.array([2, 0, 1])
 
 
-def _cross_axis1(a, b):
-    """a x b along axis 1 of (N, 3, m) stacks (four takes: the fewest numpy
-    calls for stacks of a few vectors per point)."""
-    return a.take(_ROLL1, 1) * b.take(_ROLL2, 1) - a.take(_ROLL2, 1) * b.take(_ROLL1, 1)
-
-
-def _cross_last(a, b):
-    """a x b along the last axis (four takes; a and b broadcast)."""
-    return a.take(_ROLL1, -1) * b.take(_ROLL2, -1) - a.take(_ROLL2, -1) * b.take(_ROLL1, -1)
+def _cross(a, b, axis=-1):
+    """a x b along ``axis`` (a and b broadcast; complex-safe): four takes,
+    the fewest numpy calls for stacks of a few vectors per point."""
+    return (a.take(_ROLL1, axis) * b.take(_ROLL2, axis)
+            - a.take(_ROLL2, axis) * b.take(_ROLL1, axis))
 
 
 def _cols(x, y, z):
@@ -405,7 +387,7 @@ class MinimalClosure:
         if jacobian:
             dh = d / n[:, None, :]
             J[:, :m, :3] = dh.transpose(0, 2, 1)
-            J[:, :m, 3:] = _cross_axis1(RCc, dh).transpose(0, 2, 1)
+            J[:, :m, 3:] = _cross(RCc, dh, axis=1).transpose(0, 2, 1)
         k = m
         if self.sc is not None:
             top, c0, n1, n2 = self.sc
@@ -822,14 +804,14 @@ def spring_rows(sol, name):
         r = _cols(cb * x0 + sb * z0, sa * w + ca * y0, sa * y0 - ca * w)  # S - A
         u = r + _rotTv(R_WF, A - anchor)
         length = np.sqrt(np.einsum("...i,...i->...", u, u))
-        y = _cross_last(r, u) / length[..., None]          # r x u_hat
+        y = _cross(r, u) / length[..., None]          # r x u_hat
         m_y = ca * y[..., 1] + sa * y[..., 2]
         yb = y[..., 0] / cb2
         z = _cols(m_y / cb, -uF[:, 2] * yb, uF[:, 1] * yb)
         g = _rotv_any(R_WF, (z - uF * _dot(uF, z)[..., None]) / L[:, None])
     if g.ndim == 2:
         names, g, length = [name], g[None], length[None]
-    rows = np.concatenate([g, _cross_last(x, g)], axis=-1)          # x broadcasts
+    rows = np.concatenate([g, _cross(x, g)], axis=-1)          # x broadcasts
     for i, n in enumerate(names):
         cache[n] = length[i], rows[i]
     return cache[name]
