@@ -1086,21 +1086,10 @@ def batched_applies(model, mode, heave=0.0):
     the guided body or on SS rods."""
     if model.route != "builder" or mode not in BATCHED_MODES or heave:
         return False
-    hit = _PLACEABLE.get(id(model))
-    if hit is None or hit[0] is not model:
-        if len(_PLACEABLE) > 64:
-            _PLACEABLE.clear()
-        spec = model.spec
-        links = {l.name for l in spec.links if l.type in ("SS", "RS")}
-        hit = _PLACEABLE[id(model)] = (model, all(
-            f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
-            for f in spec.force_elements))
-    return hit[1]
-
-
-#: model id -> (model, whether every spring sits where the batched solver can
-#: place it): a property of the model's data, looked up once per model
-_PLACEABLE = {}
+    spec = model.spec
+    links = {l.name for l in spec.links if l.type in ("SS", "RS")}
+    return all(f.type == "torsional_spring" or f.body == spec.guided.name or f.body in links
+               for f in spec.force_elements)
 
 
 def RunBatchedSweep(model, values, mode="parallel", options=None, poses=True):
