@@ -94,11 +94,22 @@ def test_random_documents_in_every_style(doc, flow, style):
     text = yaml.safe_dump(doc, default_flow_style=flow, default_style=style)
     reference = yaml.load(text, Loader=REFERENCE)
     assert _same(parse_yaml_text(text, "f.yaml"), reference)
-    if style is None:      # plain style: no explicit tags, so no fallback
+    if style is None and not _special_words(doc):
+        # plain style: no explicit tags, so no fallback
         assert _same(_fast_parse(text, 32), reference)
 
 
-@pytest.mark.parametrize("text", ["a: 1\na: 2\n", "a: &x 1\nb: *x\n", "a: !!str 1\n",
+def _special_words(doc):
+    """Whether ``doc`` holds the plain words YAML 1.1 gives a tag of its own
+    ('<<' merge, '=' value), which the fast path leaves to the full route."""
+    if isinstance(doc, dict):
+        return any(_special_words(k) or _special_words(v) for k, v in doc.items())
+    if isinstance(doc, list):
+        return any(_special_words(x) for x in doc)
+    return doc in ("<<", "=")
+
+
+@pytest.mark.parametrize("text", ["<<: null\n", "a: =\n", "a: 1\na: 2\n", "a: &x 1\nb: *x\n", "a: !!str 1\n",
                                   "<<: {a: 1}\n", "a: 1\n---\nb: 2\n", "- [", "[[[[1]]]]"])
 def test_unusual_input_is_left_to_the_full_route(text):
     with pytest.raises(_Fallback):
